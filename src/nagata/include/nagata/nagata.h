@@ -1,0 +1,17 @@
+/*
+ * nagata/nagata.h - the whole public API of the nagata core (libnagata).
+ *
+ *   status.h   ng_status and ng_strerror
+ *   surface.h  building a smoothed surface from points and triangles
+ *   patch.h    Nagata edge coefficients, patch evaluation, boxes
+ *   project.h  candidate search and closest-point projection
+ */
+#ifndef NAGATA_NAGATA_H
+#define NAGATA_NAGATA_H
+
+#include "nagata/status.h"
+#include "nagata/surface.h"
+#include "nagata/patch.h"
+#include "nagata/project.h"
+
+#endif

@@ -1,0 +1,145 @@
+/*
+ * internal.h - private layout of ng_surface and small vector helpers.
+ * Not installed; only the .c files of src/nagata include it.
+ */
+#ifndef NAGATA_INTERNAL_H
+#define NAGATA_INTERNAL_H
+
+#include <math.h>
+#include <stddef.h>
+
+#include "nagata/patch.h"
+#include "nagata/project.h"
+#include "nagata/surface.h"
+
+#define NG_PI 3.14159265358979323846
+
+enum ng_edge_flag
+{
+    NG_EDGE_BOUNDARY = 1,   /* one triangle only: open boundary */
+    NG_EDGE_CREASE = 2,     /* face normals differ by more than the feature angle */
+    NG_EDGE_GUARDED = 4     /* coefficient limited by the guard */
+};
+
+/* One node of the bounding-volume hierarchy: an inner node has count 0 and
+ * children first, first + 1; a leaf holds order[first .. first + count). */
+typedef struct ng_bvh_node
+{
+    double lo[3], hi[3];
+    ng_index first;
+    ng_index count;
+} ng_bvh_node;
+
+struct ng_surface
+{
+    ng_surface_config config;
+    ng_surface_info info;
+
+    size_t n_points, n_tris, n_edges;
+    double *points;           /* 3 per point */
+    ng_index *tris;           /* 3 per triangle */
+    double *corner_normals;   /* 9 per triangle: the normal at each corner */
+    ng_index *tri_edges;      /* 3 per triangle: edge of side k (t_k, t_k+1) */
+    ng_index *neighbours;     /* 3 per triangle: across side k, or -1 */
+    unsigned char *edge_flags;
+    double *edge_c;           /* 3 per edge: Nagata coefficient (0 when flat) */
+    unsigned char *point_on_boundary;
+
+    double *coeff;            /* 18 per triangle: c00 c10 c01 c11 c20 c02 */
+    double *flat_normal;      /* 3 per triangle, unit, flip applied */
+    double *boxes;            /* 6 per triangle: control-net box lo, hi */
+    double *size;             /* 1 per triangle: longest edge */
+
+    ng_bvh_node *nodes;
+    size_t n_nodes;
+    ng_index *order;          /* triangles in leaf order */
+};
+
+/* ---- vectors ---- */
+
+static inline double ng_dot(const double a[3], const double b[3])
+{
+    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
+}
+
+static inline void ng_sub(const double a[3], const double b[3], double out[3])
+{
+    out[0] = a[0] - b[0];
+    out[1] = a[1] - b[1];
+    out[2] = a[2] - b[2];
+}
+
+static inline void ng_cross(const double a[3], const double b[3], double out[3])
+{
+    double x = a[1]*b[2] - a[2]*b[1];
+    double y = a[2]*b[0] - a[0]*b[2];
+    double z = a[0]*b[1] - a[1]*b[0];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
+
+static inline double ng_norm(const double a[3])
+{
+    return sqrt(ng_dot(a, a));
+}
+
+/* out = a + s*b */
+static inline void ng_axpy(const double a[3], double s, const double b[3],
+                           double out[3])
+{
+    out[0] = a[0] + s*b[0];
+    out[1] = a[1] + s*b[1];
+    out[2] = a[2] + s*b[2];
+}
+
+static inline void ng_scale(double a[3], double s)
+{
+    a[0] *= s;
+    a[1] *= s;
+    a[2] *= s;
+}
+
+/* Normalise in place; returns the former length (a untouched when 0). */
+static inline double ng_normalise(double a[3])
+{
+    double len = ng_norm(a);
+    if (len > 0)
+    {
+        ng_scale(a, 1/len);
+    }
+    return len;
+}
+
+static inline double ng_box_dist2(const double lo[3], const double hi[3],
+                                  const double p[3])
+{
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+        double d = p[i] < lo[i] ? lo[i] - p[i] : (p[i] > hi[i] ? p[i] - hi[i] : 0);
+        d2 += d*d;
+    }
+    return d2;
+}
+
+/* ---- between the .c files ---- */
+
+/* normals.c: corner normals (crease-aware, boundary-corrected); needs
+ * points, tris, tri_edges, neighbours, edge_flags set. */
+ng_status ng_build_corner_normals(ng_surface *s, const double *supplied,
+                                  long *bad_item);
+
+/* patch.c: edge coefficients, patch polynomials, boxes. */
+void ng_build_patches(ng_surface *s);
+
+/* bvh.c */
+ng_status ng_bvh_build(ng_surface *s);
+
+/* The paper's candidate test, shared by both search paths: the patch's box
+ * within radius of p and no separating axis between its control net and the
+ * ball. */
+int ng_patch_may_touch(const ng_surface *s, ng_index t, const double p[3],
+                       double radius);
+
+#endif

@@ -1,0 +1,347 @@
+/*
+ * normals.c - the normal at every triangle corner.
+ *
+ * Around each point the incident triangles are split into smooth groups:
+ * triangles joined across an edge that is not a crease (face normals within
+ * the feature angle) belong together.  Each group's normal is the weighted
+ * mean of its unit face normals (angle, equal or area weights), and every
+ * corner of the group carries it; a point on a crease so has one normal per
+ * smooth side (Nagata 2005, sec. 4).
+ *
+ * Open boundaries.  A point on an open boundary sees faces on one side only:
+ * its weighted normal is tilted by about half a facet angle towards the
+ * missing side.  Next to an interior neighbour with a true normal the edge
+ * coefficient then becomes |c| ~ |d| along d (one tangent along the chord,
+ * the other tilted) and the patch folds.  On a circle, and on any chord of a
+ * sphere or cylinder, the true normals of the two ends satisfy
+ *     n_v.d = -n_w.d,      d = x_w - x_v,
+ * which is the condition for the Nagata edge curve to be a circular arc.  A
+ * boundary group's normal is corrected in its tangent plane, n = n0 + delta,
+ * delta the least-squares solution of delta.d_w = -(n0 + n_w).d_w over the
+ * group's neighbours w (unit chords d_w), which extrapolates the interior
+ * curvature to the boundary and leaves flat boundaries untouched.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+static ng_index uf_find(ng_index *parent, ng_index i)
+{
+    while (parent[i] != i)
+    {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+    }
+    return i;
+}
+
+static void face_normal(const ng_surface *s, size_t t, double n[3], double *area2)
+{
+    const ng_index *v = s->tris + 3*t;
+    double ab[3], ac[3];
+    ng_sub(s->points + 3*v[1], s->points + 3*v[0], ab);
+    ng_sub(s->points + 3*v[2], s->points + 3*v[0], ac);
+    ng_cross(ab, ac, n);
+    *area2 = ng_normalise(n);
+}
+
+static double corner_angle(const ng_surface *s, size_t t, int k)
+{
+    const ng_index *v = s->tris + 3*t;
+    const double *p = s->points + 3*v[k];
+    double e1[3], e2[3], x[3];
+    ng_sub(s->points + 3*v[(k + 1)%3], p, e1);
+    ng_sub(s->points + 3*v[(k + 2)%3], p, e2);
+    ng_cross(e1, e2, x);
+    return atan2(ng_norm(x), ng_dot(e1, e2));
+}
+
+static ng_status supplied_normals(ng_surface *s, const double *supplied, long *bad)
+{
+    for (size_t i = 0; i < s->n_points; ++i)
+    {
+        const double *n = supplied + 3*i;
+        if (!isfinite(n[0]) || !isfinite(n[1]) || !isfinite(n[2]))
+        {
+            *bad = (long)i;
+            return NG_ERR_NONFINITE;
+        }
+        if (!(ng_norm(n) > 0))
+        {
+            *bad = (long)i;
+            return NG_ERR_DEGENERATE;
+        }
+    }
+    for (size_t h = 0; h < 3*s->n_tris; ++h)
+    {
+        double *n = s->corner_normals + 3*h;
+        memcpy(n, supplied + 3*s->tris[h], 3*sizeof *n);
+        ng_normalise(n);
+    }
+    return NG_OK;
+}
+
+/* Tangent-plane basis of unit n. */
+static void tangent_basis(const double n[3], double t1[3], double t2[3])
+{
+    double a[3] = {1, 0, 0};
+    if (fabs(n[0]) > 0.6)
+    {
+        a[0] = 0;
+        a[1] = 1;
+    }
+    ng_cross(n, a, t1);
+    ng_normalise(t1);
+    ng_cross(n, t1, t2);
+}
+
+/*
+ * One Jacobi sweep of the boundary correction over the corners listed in
+ * fan (start/entries/group per point): reads old, writes new.
+ */
+static void boundary_sweep(const ng_surface *s, const size_t *start,
+                           const size_t *entries, const ng_index *group,
+                           const double *old, double *new_normals)
+{
+    for (size_t v = 0; v < s->n_points; ++v)
+    {
+        if (!s->point_on_boundary[v])
+        {
+            continue;
+        }
+        for (size_t i = start[v]; i < start[v + 1]; ++i)
+        {
+            /* the group's base normal (old value at this corner) */
+            if (group[i] != (ng_index)(i - start[v]))
+            {
+                continue; /* one pass per group: its root entry */
+            }
+            const double *n0 = old + 3*entries[i];
+            double t1[3], t2[3];
+            tangent_basis(n0, t1, t2);
+            double m00 = 0, m01 = 0, m11 = 0, r0 = 0, r1 = 0;
+            for (size_t j = start[v]; j < start[v + 1]; ++j)
+            {
+                if (group[j] != group[i])
+                {
+                    continue;
+                }
+                size_t t = entries[j]/3;
+                int k = (int)(entries[j]%3);
+                for (int o = 1; o <= 2; ++o)
+                {
+                    int kw = (k + o)%3;
+                    const double *nw = old + 9*t + 3*kw;
+                    double d[3], sum[3];
+                    ng_sub(s->points + 3*s->tris[3*t + kw], s->points + 3*v, d);
+                    ng_normalise(d);
+                    sum[0] = n0[0] + nw[0];
+                    sum[1] = n0[1] + nw[1];
+                    sum[2] = n0[2] + nw[2];
+                    double a0 = ng_dot(t1, d), a1 = ng_dot(t2, d);
+                    double b = -ng_dot(sum, d);
+                    m00 += a0*a0;
+                    m01 += a0*a1;
+                    m11 += a1*a1;
+                    r0 += a0*b;
+                    r1 += a1*b;
+                }
+            }
+            double eps = 1e-9*(m00 + m11) + 1e-300;
+            m00 += eps;
+            m11 += eps;
+            double det = m00*m11 - m01*m01;
+            double n[3];
+            memcpy(n, n0, sizeof n);
+            if (det > 0)
+            {
+                double x0 = (m11*r0 - m01*r1)/det;
+                double x1 = (m00*r1 - m01*r0)/det;
+                /* a correction beyond ~35 degrees is not a tilt: keep n0 */
+                if (x0*x0 + x1*x1 < 0.5)
+                {
+                    for (int c = 0; c < 3; ++c)
+                    {
+                        n[c] += x0*t1[c] + x1*t2[c];
+                    }
+                    ng_normalise(n);
+                }
+            }
+            for (size_t j = start[v]; j < start[v + 1]; ++j)
+            {
+                if (group[j] == group[i])
+                {
+                    memcpy(new_normals + 3*entries[j], n, sizeof n);
+                }
+            }
+        }
+    }
+}
+
+ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *bad)
+{
+    size_t nt = s->n_tris, np = s->n_points, nh = 3*nt;
+    const ng_surface_config *cfg = &s->config;
+    s->corner_normals = malloc(nh*3*sizeof *s->corner_normals);
+    if (!s->corner_normals)
+    {
+        return NG_ERR_NOMEM;
+    }
+    if (cfg->normals == NG_NORMALS_SUPPLIED)
+    {
+        return supplied_normals(s, supplied, bad);
+    }
+
+    ng_status st = NG_OK;
+    double *fn = malloc(nt*4*sizeof *fn);           /* unit normal, |cross| */
+    size_t *start = calloc(np + 1, sizeof *start);
+    size_t *entries = malloc(nh*sizeof *entries);   /* 3*t + k per point */
+    ng_index *group = malloc(nh*sizeof *group);     /* local root per entry */
+    double *scratch = NULL;
+    if (!fn || !start || !entries || !group)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+
+    for (size_t t = 0; t < nt; ++t)
+    {
+        face_normal(s, t, fn + 4*t, fn + 4*t + 3);
+    }
+
+    /* creases: each interior edge once, from its lower triangle */
+    double cos_feature = cos(cfg->feature_angle*NG_PI/180);
+    for (size_t h = 0; h < nh; ++h)
+    {
+        ng_index u = s->neighbours[h];
+        if (u > (ng_index)(h/3) && ng_dot(fn + 4*(h/3), fn + 4*u) < cos_feature)
+        {
+            s->edge_flags[s->tri_edges[h]] |= NG_EDGE_CREASE;
+        }
+    }
+
+    /* fans of corners per point */
+    for (size_t h = 0; h < nh; ++h)
+    {
+        start[s->tris[h] + 1]++;
+    }
+    for (size_t i = 0; i < np; ++i)
+    {
+        start[i + 1] += start[i];
+    }
+    {
+        size_t *fill = malloc(np*sizeof *fill);
+        if (!fill)
+        {
+            st = NG_ERR_NOMEM;
+            goto done;
+        }
+        memcpy(fill, start, np*sizeof *fill);
+        for (size_t h = 0; h < nh; ++h)
+        {
+            entries[fill[s->tris[h]]++] = h;
+        }
+        free(fill);
+    }
+
+    for (size_t v = 0; v < np; ++v)
+    {
+        size_t first = start[v], m = start[v + 1] - first;
+        ng_index *parent = group + first;
+        for (size_t i = 0; i < m; ++i)
+        {
+            parent[i] = (ng_index)i;
+        }
+        /* join across the two non-crease sides at v of each triangle */
+        for (size_t i = 0; i < m; ++i)
+        {
+            size_t t = entries[first + i]/3;
+            int k = (int)(entries[first + i]%3);
+            int sides[2] = {k, (k + 2)%3};
+            for (int q = 0; q < 2; ++q)
+            {
+                size_t h = 3*t + sides[q];
+                ng_index u = s->neighbours[h];
+                if (u < 0 || (s->edge_flags[s->tri_edges[h]] & NG_EDGE_CREASE))
+                {
+                    continue;
+                }
+                for (size_t j = 0; j < m; ++j)
+                {
+                    if (entries[first + j]/3 == (size_t)u)
+                    {
+                        ng_index a = uf_find(parent, (ng_index)i);
+                        ng_index b = uf_find(parent, (ng_index)j);
+                        parent[a > b ? a : b] = a < b ? a : b;
+                    }
+                }
+            }
+        }
+        for (size_t i = 0; i < m; ++i)
+        {
+            parent[i] = uf_find(parent, (ng_index)i);
+        }
+        /* weighted mean per group, written to its corners */
+        for (size_t i = 0; i < m; ++i)
+        {
+            if (parent[i] != (ng_index)i)
+            {
+                continue;
+            }
+            double n[3] = {0, 0, 0};
+            for (size_t j = 0; j < m; ++j)
+            {
+                if (parent[j] != (ng_index)i)
+                {
+                    continue;
+                }
+                size_t t = entries[first + j]/3;
+                int k = (int)(entries[first + j]%3);
+                double w = 1;
+                if (cfg->normals == NG_NORMALS_ANGLE)
+                {
+                    w = corner_angle(s, t, k);
+                }
+                else if (cfg->normals == NG_NORMALS_AREA)
+                {
+                    w = fn[4*t + 3];
+                }
+                ng_axpy(n, w, fn + 4*t, n);
+            }
+            int degenerate = !(ng_normalise(n) > 0);
+            for (size_t j = 0; j < m; ++j)
+            {
+                if (parent[j] == (ng_index)i)
+                {
+                    size_t h = entries[first + j];
+                    memcpy(s->corner_normals + 3*h, degenerate ? fn + 4*(h/3) : n,
+                           3*sizeof *n);
+                }
+            }
+        }
+    }
+
+    if (cfg->boundary == NG_BOUNDARY_EXTRAPOLATE)
+    {
+        scratch = malloc(nh*3*sizeof *scratch);
+        if (!scratch)
+        {
+            st = NG_ERR_NOMEM;
+            goto done;
+        }
+        for (int sweep = 0; sweep < 3; ++sweep)
+        {
+            memcpy(scratch, s->corner_normals, nh*3*sizeof *scratch);
+            boundary_sweep(s, start, entries, group, scratch, s->corner_normals);
+        }
+    }
+
+done:
+    free(fn);
+    free(start);
+    free(entries);
+    free(group);
+    free(scratch);
+    return st;
+}

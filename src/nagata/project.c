@@ -1,0 +1,469 @@
+/*
+ * project.c - closest-point projection onto the Nagata surface.
+ */
+#include <float.h>
+#include <string.h>
+
+#include "internal.h"
+
+#define NG_STACK_DEPTH 128
+
+ng_project_config ng_project_config_default(void)
+{
+    ng_project_config c;
+    c.search = NG_SEARCH_BVH;
+    c.max_iterations = 30;
+    c.step_tol = 1e-13;
+    return c;
+}
+
+/* The three bounds of the domain 0 <= zeta <= eta <= 1, in (eta, zeta):
+ * side 0 (t0-t1) zeta = 0, side 1 (t1-t2) eta = 1, side 2 (t0-t2) zeta = eta;
+ * inward normals and tangents of each. */
+static const double inward[3][2] = {{0, 1}, {-1, 0}, {1, -1}};
+static const double along[3][2] = {{1, 0}, {0, 1}, {1, 1}};
+
+static int on_bound(const double s[2], int k)
+{
+    switch (k)
+    {
+        case 0: return s[1] <= 0;
+        case 1: return s[0] >= 1;
+        default: return s[1] >= s[0];
+    }
+}
+
+/* Snap a point that may have crossed a bound by round-off back into the
+ * domain, onto the bound. */
+static void clamp_domain(double s[2])
+{
+    const double snap = 1e-14;
+    if (s[0] > 1 - snap) s[0] = 1;
+    if (s[1] < snap) s[1] = 0;
+    if (s[1] > s[0] - snap)
+    {
+        double m = 0.5*(s[0] + s[1]);
+        s[0] = s[1] = m < 0 ? 0 : (m > 1 ? 1 : m);
+    }
+}
+
+/* Largest alpha in [0, 1] with s + alpha*d inside the domain (ratio test). */
+static double max_step(const double s[2], const double d[2])
+{
+    double alpha = 1;
+    if (d[1] < 0) alpha = fmin(alpha, -s[1]/d[1]);            /* zeta >= 0 */
+    if (d[0] > 0) alpha = fmin(alpha, (1 - s[0])/d[0]);       /* eta <= 1 */
+    double gap = s[0] - s[1], rate = d[0] - d[1];             /* eta - zeta >= 0 */
+    if (rate < 0) alpha = fmin(alpha, -gap/rate);
+    return alpha < 0 ? 0 : alpha;
+}
+
+/*
+ * Closest point of the flat triangle (a, b, c) to p (Ericson, Real-Time
+ * Collision Detection, 5.1.5: Voronoi regions of vertices, edges, face), as
+ * (eta, zeta) = (v + w, w) for barycentric weights (u, v, w) of a, b, c.
+ */
+static void flat_closest(const double a[3], const double b[3], const double c[3],
+                         const double p[3], double s[2])
+{
+    double ab[3], ac[3], ap[3], bp[3], cp[3];
+    ng_sub(b, a, ab);
+    ng_sub(c, a, ac);
+    ng_sub(p, a, ap);
+    double d1 = ng_dot(ab, ap), d2 = ng_dot(ac, ap);
+    double v, w;
+    if (d1 <= 0 && d2 <= 0) { s[0] = s[1] = 0; return; }
+    ng_sub(p, b, bp);
+    double d3 = ng_dot(ab, bp), d4 = ng_dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) { s[0] = 1; s[1] = 0; return; }
+    double vc = d1*d4 - d3*d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0)
+    {
+        v = d1/(d1 - d3);
+        s[0] = v; s[1] = 0;
+        return;
+    }
+    ng_sub(p, c, cp);
+    double d5 = ng_dot(ab, cp), d6 = ng_dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) { s[0] = s[1] = 1; return; }
+    double vb = d5*d2 - d1*d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0)
+    {
+        w = d2/(d2 - d6);
+        s[0] = s[1] = w;
+        return;
+    }
+    double va = d3*d6 - d5*d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    {
+        w = (d4 - d3)/((d4 - d3) + (d5 - d6));
+        s[0] = 1; s[1] = w;
+        return;
+    }
+    double denom = 1/(va + vb + vc);
+    v = vb*denom;
+    w = vc*denom;
+    s[0] = v + w;
+    s[1] = w;
+    clamp_domain(s);
+}
+
+/* Newton direction in the free subspace: the 2x2 system with no active bound
+ * (Levenberg shift where H is not positive definite), the 1D system along the
+ * edge of the one active bound. */
+static void newton_direction(const double H_in[3], const double g[2], double scale,
+                             const int active[3], int n_active, double d[2])
+{
+    double H[3] = {H_in[0], H_in[1], H_in[2]};
+    if (n_active == 1)
+    {
+        const double *u = along[active[0] ? 0 : (active[1] ? 1 : 2)];
+        double hu = H[0]*u[0]*u[0] + 2*H[1]*u[0]*u[1] + H[2]*u[1]*u[1];
+        double gu = g[0]*u[0] + g[1]*u[1];
+        if (!(hu > 1e-8*scale))
+        {
+            hu = fabs(hu) + 1e-3*scale;
+        }
+        d[0] = -gu/hu*u[0];
+        d[1] = -gu/hu*u[1];
+        return;
+    }
+    double tr = H[0] + H[2];
+    double disc = sqrt((H[0] - H[2])*(H[0] - H[2]) + 4*H[1]*H[1]);
+    double min_eig = 0.5*(tr - disc);
+    if (!(min_eig > 1e-8*scale))
+    {
+        double shift = fabs(min_eig) + 1e-3*scale;
+        H[0] += shift;
+        H[2] += shift;
+    }
+    double det = H[0]*H[2] - H[1]*H[1];
+    d[0] = -(H[2]*g[0] - H[1]*g[1])/det;
+    d[1] = -(H[0]*g[1] - H[1]*g[0])/det;
+}
+
+static double dist2_at(const ng_surface *surf, ng_index t, const double s[2],
+                       const double p[3])
+{
+    double x[3], r[3];
+    ng_patch_point(surf, t, s[0], s[1], x);
+    ng_sub(x, p, r);
+    return ng_dot(r, r);
+}
+
+/* Fill out from the point s of patch t. */
+static void finish(const ng_surface *surf, ng_index t, const double s[2],
+                   const double p[3], double tol, ng_projection *out)
+{
+    ng_patch_eval e;
+    ng_patch_evaluate(surf, t, s[0], s[1], &e);
+    double r[3];
+    ng_sub(p, e.x, r);
+    out->patch = t;
+    out->eta = s[0];
+    out->zeta = s[1];
+    memcpy(out->point, e.x, sizeof out->point);
+    memcpy(out->normal, e.normal, sizeof out->normal);
+    out->distance = ng_norm(r);
+
+    int bounds[3], n_on = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        if (on_bound(s, k))
+        {
+            bounds[n_on++] = k;
+        }
+    }
+    out->foot = n_on == 0 ? NG_FOOT_FACE : (n_on == 1 ? NG_FOOT_EDGE : NG_FOOT_VERTEX);
+
+    /* beyond an open boundary: P lies off to the outside of a boundary edge
+     * or boundary vertex the foot sits on */
+    out->beyond_boundary = 0;
+    double rn = ng_dot(r, e.normal);
+    double slack = 1e-6*out->distance + tol;
+    if (out->foot == NG_FOOT_EDGE && surf->neighbours[3*t + bounds[0]] < 0)
+    {
+        int k = bounds[0];
+        double te[3], o[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            te[i] = along[k][0]*e.x_eta[i] + along[k][1]*e.x_zeta[i];
+            o[i] = -(inward[k][0]*e.x_eta[i] + inward[k][1]*e.x_zeta[i]);
+        }
+        ng_axpy(o, -ng_dot(o, te)/ng_dot(te, te), te, o);
+        ng_axpy(o, -ng_dot(o, e.normal), e.normal, o);
+        if (ng_normalise(o) > 0 && ng_dot(r, o) > slack)
+        {
+            out->beyond_boundary = 1;
+        }
+    }
+    else if (out->foot == NG_FOOT_VERTEX)
+    {
+        int corner = s[0] <= 0 ? 0 : (s[1] <= 0 ? 1 : 2);
+        if (surf->point_on_boundary[surf->tris[3*t + corner]])
+        {
+            double tang[3];
+            ng_axpy(r, -rn, e.normal, tang);
+            out->beyond_boundary = ng_norm(tang) > slack;
+        }
+    }
+    out->gap = (out->beyond_boundary || rn >= 0) ? out->distance : -out->distance;
+}
+
+/*
+ * Constrained Newton on one patch.  f(s) = |x(s) - P|^2/2 over the closed
+ * triangle; gradient g_a = x_a.r and Hessian H_ab = x_a.x_b + x_ab.r with
+ * r = x - P (for a foot point with gap g this is m_ab - g b_ab, the metric
+ * minus gap times curvature: singular at focal points).  Each iteration:
+ * bounds the point sits on whose gradient points outward are active; with
+ * none, the 2x2 Newton step; with one, the 1D Newton step along that edge;
+ * with two (a vertex) the KKT conditions hold and it stops.  A Hessian that
+ * is not positive definite is shifted (Levenberg) until it is; the step is
+ * clipped to the domain (ratio test) and halved until f decreases (Armijo,
+ * with a round-off allowance).  Converged when the point moves by less than
+ * step_tol*(patch size) plus the round-off of the coordinates.
+ * Flat patches: the flat closest point is exact, no iteration.
+ */
+ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p[3],
+                              const ng_project_config *config, ng_projection *out)
+{
+    ng_project_config def = ng_project_config_default();
+    const ng_project_config *cfg = config ? config : &def;
+    const ng_index *v = surf->tris + 3*t;
+    double h = surf->size[t];
+    double coord = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
+    for (int k = 0; k < 3; ++k)
+    {
+        const double *x = surf->points + 3*v[k];
+        coord = fmax(coord, fmax(fmax(fabs(x[0]), fabs(x[1])), fabs(x[2])));
+    }
+    double roundoff = 8*DBL_EPSILON*coord;
+    double tol = cfg->step_tol*h + roundoff;
+
+    double s[2];
+    flat_closest(surf->points + 3*v[0], surf->points + 3*v[1],
+                 surf->points + 3*v[2], p, s);
+    out->status = NG_OK;
+    out->iterations = 0;
+    out->patches_tested = 1;
+
+    if (surf->config.model == NG_MODEL_NAGATA)
+    {
+        int converged = 0, it = 0;
+        for (; it < cfg->max_iterations && !converged; ++it)
+        {
+            ng_patch_eval e;
+            ng_patch_evaluate(surf, t, s[0], s[1], &e);
+            double r[3];
+            ng_sub(e.x, p, r);
+            double g[2] = {ng_dot(e.x_eta, r), ng_dot(e.x_zeta, r)};
+            double H[3] = {ng_dot(e.x_eta, e.x_eta) + ng_dot(e.x_eta_eta, r),
+                           ng_dot(e.x_eta, e.x_zeta) + ng_dot(e.x_eta_zeta, r),
+                           ng_dot(e.x_zeta, e.x_zeta) + ng_dot(e.x_zeta_zeta, r)};
+            double scale = fabs(H[0]) + fabs(H[2]) + DBL_MIN;
+
+            /* active bounds: on them with the gradient pointing outward */
+            int active[3] = {0, 0, 0}, n_active = 0;
+            for (int k = 0; k < 3; ++k)
+            {
+                if (on_bound(s, k)
+                 && g[0]*inward[k][0] + g[1]*inward[k][1] > 0)
+                {
+                    active[k] = 1;
+                    ++n_active;
+                }
+            }
+            double d[2] = {0, 0}, alpha = 0;
+            /* a Newton direction blocked by a bound the point sits on makes
+             * that bound active too */
+            while (n_active < 2)
+            {
+                newton_direction(H, g, scale, active, n_active, d);
+                alpha = max_step(s, d);
+                if (alpha > 0)
+                {
+                    break;
+                }
+                int blocked = 0;
+                for (int k = 0; k < 3; ++k)
+                {
+                    if (!active[k] && on_bound(s, k)
+                     && d[0]*inward[k][0] + d[1]*inward[k][1] < 0)
+                    {
+                        active[k] = 1;
+                        ++n_active;
+                        blocked = 1;
+                        break;
+                    }
+                }
+                if (!blocked)
+                {
+                    break;
+                }
+            }
+            if (n_active >= 2)
+            {
+                converged = 1; /* a vertex where both edges push outward */
+                break;
+            }
+
+            double slope = g[0]*d[0] + g[1]*d[1];
+            if (!(slope < 0))
+            {
+                converged = 1; /* no descent left: stationary to round-off */
+                break;
+            }
+            double f0 = 0.5*ng_dot(r, r);
+            double allowance = ng_norm(r)*roundoff + roundoff*roundoff;
+            double trial[2];
+            for (int half = 0; half < 60; ++half)
+            {
+                trial[0] = s[0] + alpha*d[0];
+                trial[1] = s[1] + alpha*d[1];
+                clamp_domain(trial);
+                if (0.5*dist2_at(surf, t, trial, p)
+                    <= f0 + 1e-4*alpha*slope + allowance)
+                {
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            double move[3];
+            for (int i = 0; i < 3; ++i)
+            {
+                move[i] = (trial[0] - s[0])*e.x_eta[i] + (trial[1] - s[1])*e.x_zeta[i];
+            }
+            s[0] = trial[0];
+            s[1] = trial[1];
+            if (ng_norm(move) <= tol)
+            {
+                converged = 1;
+            }
+        }
+        out->iterations = it;
+        if (!converged)
+        {
+            out->status = NG_ERR_MAXITER;
+        }
+    }
+    finish(surf, t, s, p, tol, out);
+    return out->status;
+}
+
+static void not_found(const double p[3], double radius, ng_status status,
+                      ng_projection *out)
+{
+    memset(out, 0, sizeof *out);
+    out->status = status;
+    out->patch = -1;
+    memcpy(out->point, p, sizeof out->point);
+    out->distance = out->gap = radius;
+}
+
+ng_status ng_project_point(const ng_surface *surf, const double p[3], double radius,
+                           ng_index warm_patch, const ng_project_config *config,
+                           ng_projection *out)
+{
+    ng_project_config def = ng_project_config_default();
+    const ng_project_config *cfg = config ? config : &def;
+    if (!out)
+    {
+        return NG_ERR_INVALID;
+    }
+    if (!surf || !p || !isfinite(p[0]) || !isfinite(p[1]) || !isfinite(p[2])
+     || !(radius > 0) || cfg->max_iterations < 0 || !(cfg->step_tol >= 0))
+    {
+        not_found(p && isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2])
+                  ? p : (const double[3]){0, 0, 0},
+                  radius > 0 && isfinite(radius) ? radius : 0, NG_ERR_INVALID, out);
+        return NG_ERR_INVALID;
+    }
+
+    ng_projection best, trial;
+    int have = 0, tested = 0;
+    double best_d = radius;
+
+    if (warm_patch >= 0 && (size_t)warm_patch < surf->n_tris)
+    {
+        ng_project_on_patch(surf, warm_patch, p, cfg, &trial);
+        ++tested;
+        if (trial.distance <= best_d)
+        {
+            best = trial;
+            best_d = trial.distance;
+            have = 1;
+        }
+    }
+    else
+    {
+        warm_patch = -1;
+    }
+
+    if (cfg->search == NG_SEARCH_BRUTE_FORCE)
+    {
+        for (size_t t = 0; t < surf->n_tris; ++t)
+        {
+            if ((ng_index)t == warm_patch || !ng_patch_may_touch(surf, (ng_index)t, p, radius))
+            {
+                continue;
+            }
+            ng_project_on_patch(surf, (ng_index)t, p, cfg, &trial);
+            ++tested;
+            if (trial.distance <= radius && (!have || trial.distance < best_d))
+            {
+                best = trial;
+                best_d = trial.distance;
+                have = 1;
+            }
+        }
+    }
+    else
+    {
+        /* depth-first, nearer child first, pruned by the best distance so far */
+        size_t stack[NG_STACK_DEPTH], depth = 0;
+        stack[depth++] = 0;
+        while (depth)
+        {
+            const ng_bvh_node *node = &surf->nodes[stack[--depth]];
+            if (ng_box_dist2(node->lo, node->hi, p) > best_d*best_d)
+            {
+                continue;
+            }
+            if (node->count == 0)
+            {
+                const ng_bvh_node *a = &surf->nodes[node->first];
+                const ng_bvh_node *b = a + 1;
+                int near_first = ng_box_dist2(a->lo, a->hi, p) <= ng_box_dist2(b->lo, b->hi, p);
+                stack[depth++] = (size_t)node->first + (near_first ? 1 : 0);
+                stack[depth++] = (size_t)node->first + (near_first ? 0 : 1);
+                continue;
+            }
+            for (ng_index j = node->first; j < node->first + node->count; ++j)
+            {
+                ng_index t = surf->order[j];
+                if (t == warm_patch || !ng_patch_may_touch(surf, t, p, best_d))
+                {
+                    continue;
+                }
+                ng_project_on_patch(surf, t, p, cfg, &trial);
+                ++tested;
+                if (trial.distance <= radius && (!have || trial.distance < best_d))
+                {
+                    best = trial;
+                    best_d = trial.distance;
+                    have = 1;
+                }
+            }
+        }
+    }
+
+    if (!have)
+    {
+        not_found(p, radius, NG_NOT_FOUND, out);
+        out->patches_tested = tested;
+        return NG_NOT_FOUND;
+    }
+    *out = best;
+    out->patches_tested = tested;
+    return out->status;
+}

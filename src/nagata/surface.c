@@ -1,0 +1,433 @@
+/*
+ * surface.c - building and querying an ng_surface: validation, edge
+ * connectivity, then normals.c, patch.c and bvh.c in that order.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+ng_surface_config ng_surface_config_default(void)
+{
+    ng_surface_config c;
+    c.model = NG_MODEL_NAGATA;
+    c.normals = NG_NORMALS_ANGLE;
+    c.boundary = NG_BOUNDARY_EXTRAPOLATE;
+    c.crease_edges = NG_CREASE_STRAIGHT;
+    c.feature_angle = 60;
+    c.flip_normals = 0;
+    c.max_tangent_ratio = 0.5;
+    c.max_coeff_ratio = 1.0;
+    c.zero_area_tol = 1e-12;
+    return c;
+}
+
+static int config_is_valid(const ng_surface_config *c)
+{
+    return c->model >= NG_MODEL_NAGATA && c->model <= NG_MODEL_FLAT
+        && c->normals >= NG_NORMALS_ANGLE && c->normals <= NG_NORMALS_SUPPLIED
+        && c->boundary >= NG_BOUNDARY_EXTRAPOLATE && c->boundary <= NG_BOUNDARY_ONE_SIDED
+        && c->crease_edges >= NG_CREASE_STRAIGHT && c->crease_edges <= NG_CREASE_TANGENT
+        && c->feature_angle >= 0 && c->feature_angle <= 180
+        && c->max_tangent_ratio >= 0 && c->max_tangent_ratio < 1
+        && c->max_coeff_ratio > 0 && isfinite(c->max_coeff_ratio)
+        && c->zero_area_tol >= 0 && c->zero_area_tol < 1;
+}
+
+void ng_surface_destroy(ng_surface *s)
+{
+    if (!s)
+    {
+        return;
+    }
+    free(s->points);
+    free(s->tris);
+    free(s->corner_normals);
+    free(s->tri_edges);
+    free(s->neighbours);
+    free(s->edge_flags);
+    free(s->edge_c);
+    free(s->point_on_boundary);
+    free(s->coeff);
+    free(s->flat_normal);
+    free(s->boxes);
+    free(s->size);
+    free(s->nodes);
+    free(s->order);
+    free(s);
+}
+
+static ng_status validate_points(const ng_surface_input *in, long *bad)
+{
+    for (size_t i = 0; i < 3*in->n_points; ++i)
+    {
+        if (!isfinite(in->points[i]))
+        {
+            *bad = (long)(i/3);
+            return NG_ERR_NONFINITE;
+        }
+    }
+    return NG_OK;
+}
+
+static ng_status validate_triangles(const ng_surface_input *in, double area_tol,
+                                    long *bad)
+{
+    for (size_t t = 0; t < in->n_triangles; ++t)
+    {
+        const ng_index *v = in->triangles + 3*t;
+        for (int k = 0; k < 3; ++k)
+        {
+            if (v[k] < 0 || (size_t)v[k] >= in->n_points)
+            {
+                *bad = (long)t;
+                return NG_ERR_INDEX;
+            }
+        }
+        const double *a = in->points + 3*v[0];
+        const double *b = in->points + 3*v[1];
+        const double *c = in->points + 3*v[2];
+        double ab[3], ac[3], bc[3], n[3];
+        ng_sub(b, a, ab);
+        ng_sub(c, a, ac);
+        ng_sub(c, b, bc);
+        ng_cross(ab, ac, n);
+        double longest2 = fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc)));
+        if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]
+         || !(ng_norm(n) > area_tol*longest2))
+        {
+            *bad = (long)t;
+            return NG_ERR_ZERO_AREA;
+        }
+    }
+    return NG_OK;
+}
+
+static ng_status validate_usage(const ng_surface_input *in, long *bad)
+{
+    unsigned char *used = calloc(in->n_points ? in->n_points : 1, 1);
+    if (!used)
+    {
+        return NG_ERR_NOMEM;
+    }
+    for (size_t i = 0; i < 3*in->n_triangles; ++i)
+    {
+        used[in->triangles[i]] = 1;
+    }
+    ng_status st = NG_OK;
+    for (size_t i = 0; i < in->n_points; ++i)
+    {
+        if (!used[i])
+        {
+            *bad = (long)i;
+            st = NG_ERR_UNUSED_POINT;
+            break;
+        }
+    }
+    free(used);
+    return st;
+}
+
+/*
+ * Edges from half-edges without sorting: half-edges are bucketed by their
+ * smaller vertex (compressed rows), then matched within the bucket.  An edge
+ * with more than two half-edges is non-manifold; two half-edges running the
+ * same way mean the two triangles are oriented inconsistently.
+ */
+static ng_status build_edges(ng_surface *s, long *bad)
+{
+    size_t nt = s->n_tris, np = s->n_points, nh = 3*nt;
+    ng_status st = NG_OK;
+    size_t *start = calloc(np + 1, sizeof *start);
+    size_t *bucket = malloc(nh*sizeof *bucket);
+    s->tri_edges = malloc(nh*sizeof *s->tri_edges);
+    s->neighbours = malloc(nh*sizeof *s->neighbours);
+    if (!start || !bucket || !s->tri_edges || !s->neighbours)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+
+    for (size_t h = 0; h < nh; ++h)
+    {
+        ng_index a = s->tris[h], b = s->tris[3*(h/3) + (h%3 + 1)%3];
+        start[(a < b ? a : b) + 1]++;
+        s->tri_edges[h] = -1;
+        s->neighbours[h] = -1;
+    }
+    for (size_t i = 0; i < np; ++i)
+    {
+        start[i + 1] += start[i];
+    }
+    {
+        size_t *fill = malloc((np + 1)*sizeof *fill);
+        if (!fill)
+        {
+            st = NG_ERR_NOMEM;
+            goto done;
+        }
+        memcpy(fill, start, (np + 1)*sizeof *fill);
+        for (size_t h = 0; h < nh; ++h)
+        {
+            ng_index a = s->tris[h], b = s->tris[3*(h/3) + (h%3 + 1)%3];
+            bucket[fill[a < b ? a : b]++] = h;
+        }
+        free(fill);
+    }
+
+    size_t n_edges = 0;
+    for (size_t i = 0; i < np; ++i)
+    {
+        for (size_t j = start[i]; j < start[i + 1]; ++j)
+        {
+            size_t h = bucket[j];
+            if (s->tri_edges[h] >= 0)
+            {
+                continue;
+            }
+            ng_index a = s->tris[h], b = s->tris[3*(h/3) + (h%3 + 1)%3];
+            s->tri_edges[h] = (ng_index)n_edges;
+            int mates = 0;
+            for (size_t k = j + 1; k < start[i + 1]; ++k)
+            {
+                size_t g = bucket[k];
+                ng_index c = s->tris[g], d = s->tris[3*(g/3) + (g%3 + 1)%3];
+                if (!((c == a && d == b) || (c == b && d == a)))
+                {
+                    continue;
+                }
+                if (++mates > 1)
+                {
+                    *bad = (long)(g/3);
+                    st = NG_ERR_NONMANIFOLD;
+                    goto done;
+                }
+                if (c == a)
+                {
+                    *bad = (long)(g/3);
+                    st = NG_ERR_ORIENTATION;
+                    goto done;
+                }
+                s->tri_edges[g] = (ng_index)n_edges;
+                s->neighbours[h] = (ng_index)(g/3);
+                s->neighbours[g] = (ng_index)(h/3);
+            }
+            ++n_edges;
+        }
+    }
+    s->n_edges = n_edges;
+
+    s->edge_flags = calloc(n_edges ? n_edges : 1, 1);
+    s->edge_c = calloc(3*(n_edges ? n_edges : 1), sizeof *s->edge_c);
+    s->point_on_boundary = calloc(np, 1);
+    if (!s->edge_flags || !s->edge_c || !s->point_on_boundary)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+    for (size_t h = 0; h < nh; ++h)
+    {
+        if (s->neighbours[h] < 0)
+        {
+            s->edge_flags[s->tri_edges[h]] |= NG_EDGE_BOUNDARY;
+            s->point_on_boundary[s->tris[h]] = 1;
+            s->point_on_boundary[s->tris[3*(h/3) + (h%3 + 1)%3]] = 1;
+        }
+    }
+
+done:
+    free(start);
+    free(bucket);
+    return st;
+}
+
+static void compute_info(ng_surface *s)
+{
+    ng_surface_info *info = &s->info;
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    double hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (size_t i = 0; i < s->n_points; ++i)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            lo[k] = fmin(lo[k], s->points[3*i + k]);
+            hi[k] = fmax(hi[k], s->points[3*i + k]);
+        }
+    }
+    double diag[3];
+    ng_sub(hi, lo, diag);
+    info->bbox_diagonal = ng_norm(diag);
+
+    double sum = 0;
+    size_t count = 0;
+    for (size_t h = 0; h < 3*s->n_tris; ++h)
+    {
+        /* each interior edge is met twice, from both sides: weights agree */
+        const double *a = s->points + 3*s->tris[h];
+        const double *b = s->points + 3*s->tris[3*(h/3) + (h%3 + 1)%3];
+        double d[3];
+        ng_sub(b, a, d);
+        sum += ng_norm(d);
+        ++count;
+    }
+    info->mean_edge_length = count ? sum/count : 0;
+    info->n_edges = s->n_edges;
+    info->n_boundary_edges = info->n_crease_edges = info->n_guarded_edges = 0;
+    for (size_t e = 0; e < s->n_edges; ++e)
+    {
+        info->n_boundary_edges += (s->edge_flags[e] & NG_EDGE_BOUNDARY) != 0;
+        info->n_crease_edges += (s->edge_flags[e] & NG_EDGE_CREASE) != 0;
+        info->n_guarded_edges += (s->edge_flags[e] & NG_EDGE_GUARDED) != 0;
+    }
+}
+
+ng_status ng_surface_build(const ng_surface_input *in,
+                           const ng_surface_config *config,
+                           ng_surface **out, ng_surface_info *info)
+{
+    ng_surface_info local;
+    memset(&local, 0, sizeof local);
+    local.bad_item = -1;
+    ng_status st = NG_OK;
+    ng_surface *s = NULL;
+
+    if (out)
+    {
+        *out = NULL;
+    }
+    ng_surface_config cfg = config ? *config : ng_surface_config_default();
+    if (!out || !in || !in->points || !in->triangles || in->n_points == 0
+     || in->n_triangles == 0 || in->n_triangles > (size_t)INT32_MAX/3
+     || in->n_points > (size_t)INT32_MAX || !config_is_valid(&cfg)
+     || (cfg.normals == NG_NORMALS_SUPPLIED && !in->point_normals))
+    {
+        st = NG_ERR_INVALID;
+        goto done;
+    }
+    if ((st = validate_points(in, &local.bad_item)) != NG_OK
+     || (st = validate_triangles(in, cfg.zero_area_tol, &local.bad_item)) != NG_OK
+     || (st = validate_usage(in, &local.bad_item)) != NG_OK)
+    {
+        goto done;
+    }
+
+    s = calloc(1, sizeof *s);
+    if (!s)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+    s->config = cfg;
+    s->n_points = in->n_points;
+    s->n_tris = in->n_triangles;
+    s->points = malloc(3*s->n_points*sizeof *s->points);
+    s->tris = malloc(3*s->n_tris*sizeof *s->tris);
+    if (!s->points || !s->tris)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+    memcpy(s->points, in->points, 3*s->n_points*sizeof *s->points);
+    memcpy(s->tris, in->triangles, 3*s->n_tris*sizeof *s->tris);
+
+    if ((st = build_edges(s, &local.bad_item)) != NG_OK
+     || (st = ng_build_corner_normals(s, in->point_normals, &local.bad_item)) != NG_OK)
+    {
+        goto done;
+    }
+    s->coeff = malloc(18*s->n_tris*sizeof *s->coeff);
+    s->flat_normal = malloc(3*s->n_tris*sizeof *s->flat_normal);
+    s->boxes = malloc(6*s->n_tris*sizeof *s->boxes);
+    s->size = malloc(s->n_tris*sizeof *s->size);
+    if (!s->coeff || !s->flat_normal || !s->boxes || !s->size)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+    ng_build_patches(s);
+    if ((st = ng_bvh_build(s)) != NG_OK)
+    {
+        goto done;
+    }
+    compute_info(s);
+    local = s->info;
+    local.bad_item = -1;
+
+done:
+    local.status = st;
+    if (st != NG_OK)
+    {
+        ng_surface_destroy(s);
+        s = NULL;
+    }
+    else
+    {
+        s->info = local;
+        *out = s;
+    }
+    if (info)
+    {
+        *info = local;
+    }
+    return st;
+}
+
+size_t ng_surface_n_points(const ng_surface *s)
+{
+    return s->n_points;
+}
+
+size_t ng_surface_n_triangles(const ng_surface *s)
+{
+    return s->n_tris;
+}
+
+const ng_surface_config *ng_surface_get_config(const ng_surface *s)
+{
+    return &s->config;
+}
+
+const ng_surface_info *ng_surface_get_info(const ng_surface *s)
+{
+    return &s->info;
+}
+
+size_t ng_surface_bytes(const ng_surface *s)
+{
+    size_t nt = s->n_tris, np = s->n_points, ne = s->n_edges;
+    return sizeof *s
+        + np*(3*sizeof(double) + 1)
+        + nt*(3*sizeof(ng_index)*3 + (9 + 18 + 3 + 6 + 1)*sizeof(double))
+        + ne*(1 + 3*sizeof(double))
+        + s->n_nodes*sizeof(ng_bvh_node) + nt*sizeof(ng_index);
+}
+
+void ng_surface_triangle(const ng_surface *s, ng_index t, ng_index idx[3])
+{
+    memcpy(idx, s->tris + 3*t, 3*sizeof *idx);
+}
+
+void ng_surface_corner_normal(const ng_surface *s, ng_index t, int k,
+                              double normal[3])
+{
+    memcpy(normal, s->corner_normals + 9*t + 3*k, 3*sizeof *normal);
+}
+
+ng_index ng_surface_neighbour(const ng_surface *s, ng_index t, int k, int *crease)
+{
+    if (crease)
+    {
+        *crease = (s->edge_flags[s->tri_edges[3*t + k]] & NG_EDGE_CREASE) != 0;
+    }
+    return s->neighbours[3*t + k];
+}
+
+void ng_surface_edge_coeff(const ng_surface *s, ng_index t, int k, double c[3])
+{
+    memcpy(c, s->edge_c + 3*s->tri_edges[3*t + k], 3*sizeof *c);
+}
+
+double ng_surface_length_scale(const ng_surface *s)
+{
+    return s->info.mean_edge_length;
+}
