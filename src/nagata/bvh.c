@@ -243,7 +243,10 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
             }
         }
     }
-    qsort(patches, count < capacity ? count : capacity, sizeof *patches,
-          compare_index);
+    size_t n = count < capacity ? count : capacity;
+    if (n > 1)
+    {
+        qsort(patches, n, sizeof *patches, compare_index);
+    }
     return count;
 }

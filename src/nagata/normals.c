@@ -18,8 +18,12 @@
  * which is the condition for the Nagata edge curve to be a circular arc.  A
  * boundary group's normal is corrected in its tangent plane, n = n0 + delta,
  * delta the least-squares solution of delta.d_w = -(n0 + n_w).d_w over the
- * group's neighbours w (unit chords d_w), which extrapolates the interior
- * curvature to the boundary and leaves flat boundaries untouched.
+ * group's neighbours w (unit chords d_w) whose own normal can be trusted
+ * along the chord: w has fan neighbours on both sides of it along d_w
+ * (within 37 degrees).  A neighbour that is itself one-sided along the chord
+ * (a boundary corner, or a boundary point seen across the boundary) would
+ * pass its own tilt on.  This extrapolates the interior curvature to the
+ * boundary and leaves flat boundaries untouched.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -96,6 +100,28 @@ static void tangent_basis(const double n[3], double t1[3], double t2[3])
     ng_cross(n, t1, t2);
 }
 
+/* Whether point w has fan neighbours on both sides along the unit direction
+ * u (each within acos(0.8) = 37 degrees of +-u). */
+static int balanced_along(const ng_surface *s, const size_t *start,
+                          const size_t *entries, size_t w, const double u[3])
+{
+    double lo = 0, hi = 0;
+    for (size_t i = start[w]; i < start[w + 1]; ++i)
+    {
+        size_t t = entries[i]/3;
+        int k = (int)(entries[i]%3);
+        for (int o = 1; o <= 2; ++o)
+        {
+            double d[3];
+            ng_sub(s->points + 3*s->tris[3*t + (k + o)%3], s->points + 3*w, d);
+            double c = ng_dot(d, u)/ng_norm(d);
+            lo = fmin(lo, c);
+            hi = fmax(hi, c);
+        }
+    }
+    return lo < -0.8 && hi > 0.8;
+}
+
 /*
  * One Jacobi sweep of the boundary correction over the corners listed in
  * fan (start/entries/group per point): reads old, writes new.
@@ -132,10 +158,15 @@ static void boundary_sweep(const ng_surface *s, const size_t *start,
                 for (int o = 1; o <= 2; ++o)
                 {
                     int kw = (k + o)%3;
+                    size_t w = (size_t)s->tris[3*t + kw];
                     const double *nw = old + 9*t + 3*kw;
                     double d[3], sum[3];
-                    ng_sub(s->points + 3*s->tris[3*t + kw], s->points + 3*v, d);
+                    ng_sub(s->points + 3*w, s->points + 3*v, d);
                     ng_normalise(d);
+                    if (!balanced_along(s, start, entries, w, d))
+                    {
+                        continue;
+                    }
                     sum[0] = n0[0] + nw[0];
                     sum[1] = n0[1] + nw[1];
                     sum[2] = n0[2] + nw[2];

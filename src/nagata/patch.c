@@ -13,11 +13,17 @@
  * Consistent normals of a smooth surface give c nearly normal to d with
  * |c| = tan(theta/2)|d| for an arc of angle theta; inconsistent ones (normals
  * almost parallel but not normal to d, one-sided boundary normals) give
- * large c along d: 36-350 |d| was seen at |a| = 0.99995.  So the component
- * of c along d is limited to max_tangent_ratio*|d| and |c| to
- * max_coeff_ratio*|d|.  Returns whether c changed.
+ * large c along d: 36-350 |d| was seen at |a| = 0.99995, and normals that
+ * agree to 3e-4 rad but tilt the same way along d by 3e-4 (estimation noise)
+ * give |c| = 2|d|, since c ~ tilt/angle.  So the component of c along d is
+ * limited to max_tangent_ratio*|d|, |c| to max_coeff_ratio*|d|, and |c| to
+ * max_arc_ratio*tan(theta/2)*|d|, theta the angle between the end normals
+ * (cos theta = a): an edge bends at most max_arc_ratio times as much as the
+ * circular arc its normals span, so nearly parallel normals give a nearly
+ * straight edge whatever their noise.  Returns whether c changed.
  */
-static int guard_coeff(double c[3], const double d[3], const ng_surface_config *cfg)
+static int guard_coeff(double c[3], const double d[3], double a,
+                       const ng_surface_config *cfg)
 {
     int changed = 0;
     double len = ng_norm(d);
@@ -33,6 +39,11 @@ static int guard_coeff(double c[3], const double d[3], const ng_surface_config *
         changed = 1;
     }
     double mag = ng_norm(c), cap = cfg->max_coeff_ratio*len;
+    if (a > -1 && a < 1)
+    {
+        /* tan(theta/2) = sqrt((1 - a)/(1 + a)) */
+        cap = fmin(cap, cfg->max_arc_ratio*sqrt((1 - a)/(1 + a))*len);
+    }
     if (mag > cap)
     {
         ng_scale(c, cap/mag);
@@ -62,7 +73,7 @@ ng_edge_guard ng_edge_coeff(const double x0[3], const double x1[3],
     {
         c[i] = f0*n0[i] - f1*n1[i];
     }
-    return guard_coeff(c, d, cfg) ? NG_EDGE_LIMITED : NG_EDGE_EXACT;
+    return guard_coeff(c, d, a, cfg) ? NG_EDGE_LIMITED : NG_EDGE_EXACT;
 }
 
 /*
@@ -103,7 +114,8 @@ static int crease_tangent_coeff(const double d[3], const double t0in[3],
     {
         c[i] = 0.5*(beta*t1[i] - alpha*t0[i]);
     }
-    return guard_coeff(c, d, cfg);
+    /* the tangents' angle plays the normals' part in the arc bound */
+    return guard_coeff(c, d, g01, cfg);
 }
 
 /* Coefficient of the edge on side k of triangle t. */

@@ -108,38 +108,70 @@ static void flat_closest(const double a[3], const double b[3], const double c[3]
     clamp_domain(s);
 }
 
-/* Newton direction in the free subspace: the 2x2 system with no active bound
- * (Levenberg shift where H is not positive definite), the 1D system along the
- * edge of the one active bound. */
-static void newton_direction(const double H_in[3], const double g[2], double scale,
+/*
+ * Newton direction in the free subspace.  With J = [x_eta x_zeta] = QR
+ * (Gram-Schmidt) and S_ab = r.x_ab, the Hessian is H = R^T M R with
+ *     M = I + R^-T S R^-1   (I - gap * shape operator, in an orthonormal
+ *                            tangent basis: well conditioned even on slivers)
+ * and g = R^T Q^T r, so the step is s = -R^-1 M^-1 Q^T r: the physical move
+ * Q y is accurate however distorted the parametrisation.  M is shifted where
+ * it is not safely positive (near and beyond focal points: Levenberg).  With
+ * one active bound, the 1D Newton step along that edge.
+ */
+static void newton_direction(const ng_patch_eval *e, const double r[3],
                              const int active[3], int n_active, double d[2])
 {
-    double H[3] = {H_in[0], H_in[1], H_in[2]};
+    const double min_curv = 0.05;
+    double S[3] = {ng_dot(r, e->x_eta_eta), ng_dot(r, e->x_eta_zeta),
+                   ng_dot(r, e->x_zeta_zeta)};
     if (n_active == 1)
     {
         const double *u = along[active[0] ? 0 : (active[1] ? 1 : 2)];
-        double hu = H[0]*u[0]*u[0] + 2*H[1]*u[0]*u[1] + H[2]*u[1]*u[1];
-        double gu = g[0]*u[0] + g[1]*u[1];
-        if (!(hu > 1e-8*scale))
+        double t[3];
+        for (int i = 0; i < 3; ++i)
         {
-            hu = fabs(hu) + 1e-3*scale;
+            t[i] = u[0]*e->x_eta[i] + u[1]*e->x_zeta[i];
         }
-        d[0] = -gu/hu*u[0];
-        d[1] = -gu/hu*u[1];
+        double tt = ng_dot(t, t);
+        double hu = tt + S[0]*u[0]*u[0] + 2*S[1]*u[0]*u[1] + S[2]*u[1]*u[1];
+        hu = fmax(hu, min_curv*tt);
+        double step = -ng_dot(t, r)/hu;
+        d[0] = step*u[0];
+        d[1] = step*u[1];
         return;
     }
-    double tr = H[0] + H[2];
-    double disc = sqrt((H[0] - H[2])*(H[0] - H[2]) + 4*H[1]*H[1]);
-    double min_eig = 0.5*(tr - disc);
-    if (!(min_eig > 1e-8*scale))
+    double q1[3], q2[3];
+    memcpy(q1, e->x_eta, sizeof q1);
+    double r11 = ng_normalise(q1);
+    double r12 = ng_dot(q1, e->x_zeta);
+    ng_axpy(e->x_zeta, -r12, q1, q2);
+    double r22 = ng_normalise(q2);
+    if (!(r11 > 0) || !(r22 > 1e-14*r11))
     {
-        double shift = fabs(min_eig) + 1e-3*scale;
-        H[0] += shift;
-        H[2] += shift;
+        d[0] = d[1] = 0; /* collapsed parametrisation: no 2D step */
+        return;
     }
-    double det = H[0]*H[2] - H[1]*H[1];
-    d[0] = -(H[2]*g[0] - H[1]*g[1])/det;
-    d[1] = -(H[0]*g[1] - H[1]*g[0])/det;
+    /* A = S R^-1, then M = I + R^-T A */
+    double i11 = 1/r11, i12 = -r12/(r11*r22), i22 = 1/r22;
+    double a11 = S[0]*i11, a12 = S[0]*i12 + S[1]*i22;
+    double a21 = S[1]*i11, a22 = S[1]*i12 + S[2]*i22;
+    double m11 = 1 + i11*a11;
+    double m12 = i11*a12;
+    double m22 = 1 + i12*a12 + i22*a22;
+    (void)a21;
+    double tr = m11 + m22;
+    double disc = sqrt((m11 - m22)*(m11 - m22) + 4*m12*m12);
+    double min_eig = 0.5*(tr - disc);
+    if (min_eig < min_curv)
+    {
+        m11 += min_curv - min_eig;
+        m22 += min_curv - min_eig;
+    }
+    double b1 = -ng_dot(q1, r), b2 = -ng_dot(q2, r);
+    double det = m11*m22 - m12*m12;
+    double y1 = (m22*b1 - m12*b2)/det, y2 = (m11*b2 - m12*b1)/det;
+    d[0] = i11*y1 + i12*y2;
+    d[1] = i22*y2;
 }
 
 static double dist2_at(const ng_surface *surf, ng_index t, const double s[2],
@@ -257,10 +289,6 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
             double r[3];
             ng_sub(e.x, p, r);
             double g[2] = {ng_dot(e.x_eta, r), ng_dot(e.x_zeta, r)};
-            double H[3] = {ng_dot(e.x_eta, e.x_eta) + ng_dot(e.x_eta_eta, r),
-                           ng_dot(e.x_eta, e.x_zeta) + ng_dot(e.x_eta_zeta, r),
-                           ng_dot(e.x_zeta, e.x_zeta) + ng_dot(e.x_zeta_zeta, r)};
-            double scale = fabs(H[0]) + fabs(H[2]) + DBL_MIN;
 
             /* active bounds: on them with the gradient pointing outward */
             int active[3] = {0, 0, 0}, n_active = 0;
@@ -278,7 +306,7 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
              * that bound active too */
             while (n_active < 2)
             {
-                newton_direction(H, g, scale, active, n_active, d);
+                newton_direction(&e, r, active, n_active, d);
                 alpha = max_step(s, d);
                 if (alpha > 0)
                 {

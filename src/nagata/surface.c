@@ -18,6 +18,7 @@ ng_surface_config ng_surface_config_default(void)
     c.flip_normals = 0;
     c.max_tangent_ratio = 0.5;
     c.max_coeff_ratio = 1.0;
+    c.max_arc_ratio = 4.0;
     c.zero_area_tol = 1e-12;
     return c;
 }
@@ -31,6 +32,7 @@ static int config_is_valid(const ng_surface_config *c)
         && c->feature_angle >= 0 && c->feature_angle <= 180
         && c->max_tangent_ratio >= 0 && c->max_tangent_ratio < 1
         && c->max_coeff_ratio > 0 && isfinite(c->max_coeff_ratio)
+        && c->max_arc_ratio >= 1 && isfinite(c->max_arc_ratio)
         && c->zero_area_tol >= 0 && c->zero_area_tol < 1;
 }
 

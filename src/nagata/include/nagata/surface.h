@@ -77,6 +77,12 @@ typedef struct ng_surface_config
      * degrees per edge untouched. */
     double max_tangent_ratio;        /* default 0.5 */
     double max_coeff_ratio;          /* default 1.0 */
+    /* Last, |c| is limited to max_arc_ratio*tan(theta/2)*|d|, theta the
+     * angle between the end normals: nearly parallel normals make a nearly
+     * straight edge, however their small tilts disagree.  (Angle-weighted
+     * normals on a 20480-triangle icosphere reach 2-4 times the arc; noisy
+     * nearly parallel normals reach thousands.) */
+    double max_arc_ratio;            /* default 4.0 */
 
     /* A triangle whose |cross product| is below zero_area_tol*(longest edge)^2
      * has zero area (slivers above it are accepted). */

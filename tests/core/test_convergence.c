@@ -1,0 +1,146 @@
+/*
+ * test_convergence.c - interpolation error of flat and Nagata surfaces on
+ * refined triangulations of a sphere and a cylinder.
+ *
+ * Error: the largest | |x| - R | (sphere) or | rho(x) - R | (cylinder) over a
+ * dense sample of every patch.  Order: the slope of log(error) against
+ * log(mean edge length) between the two finest levels, and the least-squares
+ * slope over all levels.  Expected (DESIGN.md): 2 for flat, 4 for Nagata with
+ * exact normals; at least 10x better than flat with computed normals.
+ */
+#include "tests.h"
+
+typedef double (*radial_error)(const double x[3], double radius);
+
+static double sphere_error(const double x[3], double r)
+{
+    return fabs(sqrt(x[0]*x[0] + x[1]*x[1] + x[2]*x[2]) - r);
+}
+
+static double cylinder_error(const double x[3], double r)
+{
+    return fabs(sqrt(x[0]*x[0] + x[1]*x[1]) - r);
+}
+
+static double max_error(const ng_surface *s, radial_error err, double radius)
+{
+    const int n = 12;
+    double worst = 0;
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        for (int i = 0; i <= n; ++i)
+        {
+            for (int j = 0; j <= i; ++j)
+            {
+                double x[3];
+                ng_patch_point(s, (ng_index)t, (double)i/n, (double)j/n, x);
+                worst = fmax(worst, err(x, radius));
+            }
+        }
+    }
+    return worst;
+}
+
+typedef struct study
+{
+    int levels;
+    double h[6];
+    double flat[6], exact[6], computed[6];
+} study;
+
+static double slope(const double *h, const double *e, int a, int b)
+{
+    return log(e[a]/e[b])/log(h[a]/h[b]);
+}
+
+static double fit_slope(const double *h, const double *e, int n)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        double x = log(h[i]), y = log(e[i]);
+        sx += x; sy += y; sxx += x*x; sxy += x*y;
+    }
+    return (n*sxy - sx*sy)/(n*sxx - sx*sx);
+}
+
+static void run_study(const char *name, study *st, test_mesh (*make)(int),
+                      radial_error err, double radius)
+{
+    for (int l = 0; l < st->levels; ++l)
+    {
+        test_mesh m = make(l);
+        ng_surface *flat = test_mesh_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
+        ng_surface *exact = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED);
+        ng_surface *comp = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+        st->h[l] = ng_surface_length_scale(flat);
+        st->flat[l] = max_error(flat, err, radius);
+        st->exact[l] = max_error(exact, err, radius);
+        st->computed[l] = max_error(comp, err, radius);
+        REPORT("%s level %d: %zu triangles, h = %.4e R: error/R flat %.3e, "
+               "Nagata exact normals %.3e, Nagata angle normals %.3e",
+               name, l, m.n_triangles, st->h[l]/radius, st->flat[l]/radius,
+               st->exact[l]/radius, st->computed[l]/radius);
+        ng_surface_destroy(flat);
+        ng_surface_destroy(exact);
+        ng_surface_destroy(comp);
+        test_mesh_free(&m);
+    }
+    int a = st->levels - 2, b = st->levels - 1;
+    REPORT("%s order (finest pair / fit): flat %.2f / %.2f, Nagata exact normals "
+           "%.2f / %.2f, Nagata angle normals %.2f / %.2f", name,
+           slope(st->h, st->flat, a, b), fit_slope(st->h, st->flat, st->levels),
+           slope(st->h, st->exact, a, b), fit_slope(st->h, st->exact, st->levels),
+           slope(st->h, st->computed, a, b), fit_slope(st->h, st->computed, st->levels));
+}
+
+static void check_study(const study *st)
+{
+    int a = st->levels - 2, b = st->levels - 1;
+    double flat_order = slope(st->h, st->flat, a, b);
+    double nagata_order = slope(st->h, st->exact, a, b);
+    assert_true(flat_order > 1.8 && flat_order < 2.2);
+    assert_true(nagata_order >= 3.5);
+    for (int l = 0; l < st->levels; ++l)
+    {
+        assert_true(st->computed[l]*10 <= st->flat[l]);
+    }
+}
+
+static test_mesh sphere_level(int l)
+{
+    return test_mesh_sphere(l + 1, 1.0);
+}
+
+static test_mesh cylinder_level(int l)
+{
+    /* full circle, n_theta = 12*2^l, height refined with it (aspect fixed) */
+    int n = 12 << l;
+    double dz = 2*TEST_PI/n;
+    return test_mesh_cylinder(n, n/6, 1.0, 0, 2*TEST_PI, dz, 0);
+}
+
+static void test_sphere_convergence(void **state)
+{
+    (void)state;
+    study st = {.levels = 5};
+    run_study("sphere", &st, sphere_level, sphere_error, 1.0);
+    check_study(&st);
+}
+
+static void test_cylinder_convergence(void **state)
+{
+    (void)state;
+    study st = {.levels = 5};
+    run_study("cylinder", &st, cylinder_level, cylinder_error, 1.0);
+    check_study(&st);
+}
+
+int run_convergence_tests(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_sphere_convergence),
+        cmocka_unit_test(test_cylinder_convergence),
+    };
+    return cmocka_run_group_tests_name("convergence", tests, NULL, NULL);
+}

@@ -1,0 +1,394 @@
+/*
+ * test_hardcases.c - named hard cases of the projection (GSL's habit): a
+ * point on an edge, on a vertex, beyond an open boundary, at the focal
+ * point, on sliver triangles, next to near-antiparallel normals, at a crease.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "tests.h"
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
+}
+
+static double norm3(const double a[3])
+{
+    return sqrt(dot3(a, a));
+}
+
+static double dist3(const double a[3], const double b[3])
+{
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return norm3(d);
+}
+
+static void test_point_on_edge(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(2, 1.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    double worst_foot = 0, worst_dist = 0;
+    for (ng_index t = 0; t < 40; ++t)
+    {
+        ng_patch_eval e;
+        ng_patch_evaluate(s, t, 0.5, 0, &e); /* middle of edge t0-t1 */
+        for (int k = 0; k < 2; ++k)
+        {
+            double off = k ? 0.01 : 0, p[3];
+            for (int i = 0; i < 3; ++i) p[i] = e.x[i] + off*e.normal[i];
+            ng_projection pr;
+            assert_int_equal(ng_project_point(s, p, 0.2, -1, NULL, &pr), NG_OK);
+            worst_foot = fmax(worst_foot, dist3(pr.point, e.x));
+            worst_dist = fmax(worst_dist, fabs(pr.gap - off));
+        }
+    }
+    REPORT("point on an edge: foot moved %.2e, |gap - offset| %.2e", worst_foot, worst_dist);
+    /* the patches meet with a normal kink of ~1e-3 rad: the foot of a point
+     * 0.01 above may slide by ~1e-5 */
+    assert_true(worst_foot < 1e-4);
+    assert_true(worst_dist < 1e-6);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+static void test_point_on_vertex(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(2, 1.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED);
+    double worst_foot = 0, worst_dist = 0;
+    for (size_t v = 0; v < 60; ++v)
+    {
+        const double *x = m.points + 3*v, *n = m.normals + 3*v;
+        double p[3] = {x[0] + 0.01*n[0], x[1] + 0.01*n[1], x[2] + 0.01*n[2]};
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, 0.2, -1, NULL, &pr), NG_OK);
+        worst_foot = fmax(worst_foot, dist3(pr.point, x));
+        worst_dist = fmax(worst_dist, fabs(pr.gap - 0.01));
+        assert_int_equal(ng_project_point(s, x, 0.2, -1, NULL, &pr), NG_OK);
+        assert_true(fabs(pr.gap) < 1e-14);
+    }
+    REPORT("point on a vertex: foot off the vertex by %.2e, |gap - 0.01| %.2e",
+           worst_foot, worst_dist);
+    assert_true(worst_foot < 1e-9);
+    assert_true(worst_dist < 1e-12);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+/* The rigid exterior tube of the compressed-tube case: a 90 degree strip of
+ * 40 facets, radius 65, one row of height 1, normals facing the axis. */
+static test_mesh tube_strip(void)
+{
+    return test_mesh_cylinder(40, 1, 65.0, 0, TEST_PI/2, 1.0, 1);
+}
+
+/* Count points outside the tool (r < R, anywhere around the strip, also past
+ * its ends) that read as penetrating. */
+static int false_penetrations(const ng_surface *s, double *worst)
+{
+    unsigned long long rng = 77;
+    int count = 0;
+    *worst = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        double th = test_random(&rng, -20, 110)*TEST_PI/180;
+        double r = test_random(&rng, 55, 65 - 1e-3);
+        double p[3] = {r*cos(th), r*sin(th), test_random(&rng, -0.5, 1.5)};
+        ng_projection pr;
+        ng_status st = ng_project_point(s, p, 20, -1, NULL, &pr);
+        assert_true(st == NG_OK || st == NG_NOT_FOUND);
+        assert_true(isfinite(pr.gap));
+        if (pr.gap < 0)
+        {
+            ++count;
+            *worst = fmax(*worst, -pr.gap);
+        }
+    }
+    return count;
+}
+
+static double max_coeff_ratio(const ng_surface *s, const test_mesh *m)
+{
+    double worst = 0;
+    for (size_t t = 0; t < m->n_triangles; ++t)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            double c[3];
+            ng_surface_edge_coeff(s, (ng_index)t, k, c);
+            const double *a = m->points + 3*m->triangles[3*t + k];
+            const double *b = m->points + 3*m->triangles[3*t + (k + 1)%3];
+            worst = fmax(worst, norm3(c)/dist3(a, b));
+        }
+    }
+    return worst;
+}
+
+static void test_beyond_open_boundary(void **state)
+{
+    (void)state;
+    test_mesh m = tube_strip();
+    ng_surface_input in = test_mesh_input(&m);
+    ng_surface_config cfg = ng_surface_config_default();
+    ng_surface *s = NULL;
+
+    /* the paper's equal weighting with one-sided boundary normals, for the record */
+    cfg.normals = NG_NORMALS_EQUAL;
+    cfg.boundary = NG_BOUNDARY_ONE_SIDED;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, NULL), NG_OK);
+    double worst_one_sided;
+    int n_one_sided = false_penetrations(s, &worst_one_sided);
+    REPORT("open strip, equal weights, one-sided boundary normals: max |c|/|d| %.3f, "
+           "%d of 20000 points outside the tool read as penetrating (up to %.3g)",
+           max_coeff_ratio(s, &m), n_one_sided, worst_one_sided);
+    ng_surface_destroy(s);
+
+    /* the default: angle weights, boundary normals extrapolated */
+    assert_int_equal(ng_surface_build(&in, NULL, &s, NULL), NG_OK);
+    double worst;
+    int n = false_penetrations(s, &worst);
+    double ratio = max_coeff_ratio(s, &m);
+    REPORT("open strip, defaults: max |c|/|d| %.4f (arc: tan(1.125 deg) = %.4f), "
+           "%d points read as penetrating", ratio, tan(1.125*TEST_PI/180), n);
+    assert_int_equal(n, 0);
+    assert_true(fabs(ratio - tan(1.125*TEST_PI/180)) < 1e-3);
+
+    /* inside the tool within the strip: penetrating by R - r; past the ends
+     * and inside the tool's radius: beyond the boundary, not penetrating */
+    unsigned long long rng = 5;
+    double worst_gap = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        double th = test_random(&rng, 1, 89)*TEST_PI/180, r = test_random(&rng, 65.01, 66);
+        double p[3] = {r*cos(th), r*sin(th), test_random(&rng, 0.05, 0.95)};
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, 20, -1, NULL, &pr), NG_OK);
+        assert_false(pr.beyond_boundary);
+        worst_gap = fmax(worst_gap, fabs(pr.gap - (65 - r)));
+        double q[3] = {r*cos(-th/10), r*sin(-th/10), p[2]};
+        assert_int_equal(ng_project_point(s, q, 20, -1, NULL, &pr), NG_OK);
+        assert_true(pr.beyond_boundary);
+        assert_true(pr.gap > 0);
+    }
+    REPORT("open strip: worst |gap - (R - r)| inside the tool %.2e (R = 65)", worst_gap);
+    assert_true(worst_gap < 1e-3);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+static void test_focal_point(void **state)
+{
+    (void)state;
+    /* centre of a sphere, points of a cylinder's axis: every surface point
+     * is (nearly) equally far; Newton's Hessian is singular there */
+    test_mesh sph = test_mesh_sphere(2, 1.0);
+    ng_surface *s = test_mesh_build(&sph, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    double centre[3] = {0, 0, 0};
+    ng_projection pr;
+    ng_status st = ng_project_point(s, centre, 2.0, -1, NULL, &pr);
+    REPORT("sphere centre: status %s, gap %.6f, %d iterations, %d patches",
+           ng_strerror(st), pr.gap, pr.iterations, pr.patches_tested);
+    assert_true(st == NG_OK);
+    assert_true(isfinite(pr.gap) && fabs(pr.gap + 1) < 2e-3);
+    ng_surface_destroy(s);
+    test_mesh_free(&sph);
+
+    test_mesh cyl = test_mesh_cylinder(32, 4, 1.0, 0, 2*TEST_PI, 0.2, 0);
+    s = test_mesh_build(&cyl, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    for (int i = 0; i <= 8; ++i)
+    {
+        double p[3] = {0, 0, 0.1*i};
+        st = ng_project_point(s, p, 2.0, -1, NULL, &pr);
+        assert_true(st == NG_OK);
+        assert_true(isfinite(pr.gap) && fabs(pr.gap + 1) < 1e-3);
+        assert_true(isfinite(pr.normal[0]) && fabs(norm3(pr.normal) - 1) < 1e-12);
+    }
+    ng_surface_destroy(s);
+    test_mesh_free(&cyl);
+}
+
+static void test_sliver_triangles(void **state)
+{
+    (void)state;
+    /* unit square with a sliver (A, B, E), E 1e-7 above the middle of AB */
+    double pts[15] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5, 1e-7, 0};
+    ng_index tris[12] = {0, 1, 4, 0, 4, 3, 4, 1, 2, 4, 2, 3};
+    ng_surface_input in = {5, pts, 4, tris, NULL};
+    ng_surface *s = NULL;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, NULL, &s, &info), NG_OK);
+    unsigned long long rng = 3;
+    double worst_gap = 0, worst_foot = 0;
+    for (int i = 0; i < 5000; ++i)
+    {
+        /* half the points in the sliver's band, y in [0, 2e-7] */
+        double p[3] = {test_random(&rng, 0, 1), test_random(&rng, 0, 2e-7),
+                       test_random(&rng, -0.1, 0.1)};
+        if (i%2)
+        {
+            p[1] = test_random(&rng, 0, 1);
+        }
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, 1.0, -1, NULL, &pr), NG_OK);
+        worst_gap = fmax(worst_gap, fabs(pr.gap - p[2]));
+        /* between two patches equally close to round-off the foot is fixed
+         * only to ~sqrt(eps)*gap along the surface */
+        double foot = fabs(pr.point[0] - p[0]) + fabs(pr.point[1] - p[1]);
+        worst_foot = fmax(worst_foot, foot/(fabs(p[2]) + 1e-12));
+    }
+    REPORT("sliver triangles (aspect 1e-7): worst gap error %.2e, foot error %.2e |gap|",
+           worst_gap, worst_foot);
+    assert_true(worst_gap < 1e-15);
+    assert_true(worst_foot < 1e-7);
+    ng_surface_destroy(s);
+}
+
+static void test_near_antiparallel_normals(void **state)
+{
+    (void)state;
+    /* a strip whose supplied normals flip almost over between the two rows:
+     * the guard must keep every patch finite and near its triangle */
+    test_mesh m = test_mesh_cylinder(6, 1, 1.0, 0, 0.6, 0.3, 0);
+    for (size_t v = 0; v < m.n_points; ++v)
+    {
+        double *n = m.normals + 3*v;
+        if (m.points[3*v + 2] > 0.1)
+        {
+            /* top row: nearly reversed, a = -0.99995 against the bottom row */
+            double tilt = acos(0.99995);
+            double r[3] = {-n[0]*cos(tilt), -n[1]*cos(tilt), sin(tilt)};
+            memcpy(n, r, sizeof r);
+        }
+    }
+    ng_surface_input in = test_mesh_input(&m);
+    ng_surface_config cfg = ng_surface_config_default();
+    cfg.normals = NG_NORMALS_SUPPLIED;
+    ng_surface *s = NULL;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
+    REPORT("near-antiparallel normals: %zu of %zu edges guarded, max |c|/|d| %.3f",
+           info.n_guarded_edges, info.n_edges, max_coeff_ratio(s, &m));
+    assert_true(info.n_guarded_edges > 0);
+    assert_true(max_coeff_ratio(s, &m) <= 1 + 1e-12);
+    unsigned long long rng = 11;
+    for (int i = 0; i < 2000; ++i)
+    {
+        double th = test_random(&rng, -0.1, 0.7), r = test_random(&rng, 0.8, 1.2);
+        double p[3] = {r*cos(th), r*sin(th), test_random(&rng, -0.1, 0.4)};
+        ng_projection pr;
+        ng_status st = ng_project_point(s, p, 1.0, -1, NULL, &pr);
+        assert_true(st == NG_OK || st == NG_NOT_FOUND);
+        assert_true(isfinite(pr.gap) && isfinite(pr.point[0]) && isfinite(pr.normal[2]));
+        assert_true(pr.distance <= 1.0);
+    }
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+/* Signed distance to the box [0,1]x[0,2]x[0,3], positive outside. */
+static double box_distance(const double p[3])
+{
+    const double hi[3] = {1, 2, 3};
+    double out = 0, in = HUGE_VAL;
+    int inside = 1;
+    for (int k = 0; k < 3; ++k)
+    {
+        double d = p[k] < 0 ? -p[k] : (p[k] > hi[k] ? p[k] - hi[k] : 0);
+        out += d*d;
+        inside &= d == 0;
+        in = fmin(in, fmin(p[k], hi[k] - p[k]));
+    }
+    return inside ? -in : sqrt(out);
+}
+
+static void test_crease(void **state)
+{
+    (void)state;
+    /* a cube: at the default feature angle its 90 degree edges are creases,
+     * each face keeps its own normal and stays exactly flat; without
+     * creases the corners are rounded off */
+    test_mesh m = test_mesh_box(4, 1, 2, 3);
+    ng_surface_input in = test_mesh_input(&m);
+    ng_surface *s = NULL;
+    assert_int_equal(ng_surface_build(&in, NULL, &s, NULL), NG_OK);
+    ng_surface_config smooth_cfg = ng_surface_config_default();
+    smooth_cfg.feature_angle = 180;
+    ng_surface *smooth = NULL;
+    assert_int_equal(ng_surface_build(&in, &smooth_cfg, &smooth, NULL), NG_OK);
+    unsigned long long rng = 8;
+    double worst = 0, worst_smooth = 0;
+    for (int i = 0; i < 5000; ++i)
+    {
+        double p[3] = {test_random(&rng, -0.3, 1.3), test_random(&rng, -0.3, 2.3),
+                       test_random(&rng, -0.3, 3.3)};
+        if (box_distance(p) < -0.25)
+        {
+            continue; /* deep inside: equidistant from several faces */
+        }
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, 2.0, -1, NULL, &pr), NG_OK);
+        worst = fmax(worst, fabs(pr.gap - box_distance(p)));
+        assert_int_equal(ng_project_point(smooth, p, 2.0, -1, NULL, &pr), NG_OK);
+        worst_smooth = fmax(worst_smooth, fabs(pr.gap - box_distance(p)));
+    }
+    REPORT("crease (cube): worst |gap - exact| %.2e with creases, %.2e without",
+           worst, worst_smooth);
+    assert_true(worst < 1e-12);
+    assert_true(worst_smooth > 1e-2);
+    ng_surface_destroy(s);
+    ng_surface_destroy(smooth);
+    test_mesh_free(&m);
+}
+
+static void test_crease_tangent_edges(void **state)
+{
+    (void)state;
+    /* every edge of a sphere a crease (feature angle below the facet angle),
+     * crease edges along the crease tangents: the two patches of each edge
+     * share its curve (watertight) */
+    test_mesh m = test_mesh_sphere(2, 1.0);
+    ng_surface_input in = test_mesh_input(&m);
+    ng_surface_config cfg = ng_surface_config_default();
+    cfg.feature_angle = 1;
+    cfg.crease_edges = NG_CREASE_TANGENT;
+    ng_surface *s = NULL;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
+    assert_int_equal(info.n_crease_edges, info.n_edges);
+    const double side[3][2] = {{0.3, 0}, {1, 0.3}, {0.7, 0.7}};
+    double worst = 0;
+    for (size_t t = 0; t < m.n_triangles; ++t)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            ng_index u = ng_surface_neighbour(s, (ng_index)t, k, NULL);
+            double a[3];
+            ng_patch_point(s, (ng_index)t, side[k][0], side[k][1], a);
+            ng_projection pr;
+            ng_project_on_patch(s, u, a, NULL, &pr);
+            worst = fmax(worst, pr.distance);
+        }
+    }
+    REPORT("tangent crease edges: neighbours' edge curves apart by %.2e", worst);
+    assert_true(worst < 1e-12);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+int run_hardcase_tests(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_point_on_edge),
+        cmocka_unit_test(test_point_on_vertex),
+        cmocka_unit_test(test_beyond_open_boundary),
+        cmocka_unit_test(test_focal_point),
+        cmocka_unit_test(test_sliver_triangles),
+        cmocka_unit_test(test_near_antiparallel_normals),
+        cmocka_unit_test(test_crease),
+        cmocka_unit_test(test_crease_tangent_edges),
+    };
+    return cmocka_run_group_tests_name("hard cases", tests, NULL, NULL);
+}

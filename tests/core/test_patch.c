@@ -1,0 +1,275 @@
+/*
+ * test_patch.c - Nagata patches interpolate their vertices with the vertex
+ * normals as patch normals; planar patches are exactly flat; the edge
+ * coefficient is exact on circular arcs and its guard bounds inconsistent
+ * normals.
+ */
+#include <string.h>
+
+#include "tests.h"
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
+}
+
+static double norm3(const double a[3])
+{
+    return sqrt(dot3(a, a));
+}
+
+static double dist3(const double a[3], const double b[3])
+{
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return norm3(d);
+}
+
+/* For every patch: x at the corners equals the vertices, and x_eta, x_zeta
+ * are orthogonal to the corner normal at each corner (patch normal = vertex
+ * normal).  Returns the worst |tangent.n|/|tangent|. */
+static double check_interpolation(const ng_surface *s, const test_mesh *m)
+{
+    const double corners[3][2] = {{0, 0}, {1, 0}, {1, 1}};
+    double worst = 0;
+    for (size_t t = 0; t < m->n_triangles; ++t)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            ng_patch_eval e;
+            ng_patch_evaluate(s, (ng_index)t, corners[k][0], corners[k][1], &e);
+            const double *v = m->points + 3*m->triangles[3*t + k];
+            assert_true(dist3(e.x, v) <= 1e-15*4);
+            double n[3];
+            ng_surface_corner_normal(s, (ng_index)t, k, n);
+            worst = fmax(worst, fabs(dot3(e.x_eta, n))/norm3(e.x_eta));
+            worst = fmax(worst, fabs(dot3(e.x_zeta, n))/norm3(e.x_zeta));
+            assert_true(dot3(e.normal, n) > 1 - 1e-12);
+        }
+    }
+    return worst;
+}
+
+static void test_vertices_and_normals_sphere(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(2, 1.0);
+    ng_normal_weighting kinds[3] = {NG_NORMALS_ANGLE, NG_NORMALS_EQUAL, NG_NORMALS_SUPPLIED};
+    for (int i = 0; i < 3; ++i)
+    {
+        ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, kinds[i]);
+        assert_int_equal(ng_surface_get_info(s)->n_guarded_edges, 0);
+        double worst = check_interpolation(s, &m);
+        REPORT("sphere, weighting %d: worst |x_a.n|/|x_a| at vertices %.2e", i, worst);
+        assert_true(worst < 1e-12);
+        ng_surface_destroy(s);
+    }
+    test_mesh_free(&m);
+}
+
+static void test_planar_patch_is_flat(void **state)
+{
+    (void)state;
+    /* a jittered grid on a tilted plane: all computed normals agree, every
+     * edge coefficient is zero and the patch is the flat triangle */
+    unsigned long long rng = 7;
+    const int n = 6;
+    double pts[(n + 1)*(n + 1)*3];
+    ng_index tris[2*n*n*3];
+    const double e1[3] = {0.8, 0.0, 0.6}, e2[3] = {0.0, 1.0, 0.0};
+    for (int j = 0; j <= n; ++j)
+    {
+        for (int i = 0; i <= n; ++i)
+        {
+            double u = i + (i > 0 && i < n ? test_random(&rng, -0.3, 0.3) : 0);
+            double v = j + (j > 0 && j < n ? test_random(&rng, -0.3, 0.3) : 0);
+            for (int k = 0; k < 3; ++k)
+            {
+                pts[3*(j*(n + 1) + i) + k] = 5 + u*e1[k] + v*e2[k];
+            }
+        }
+    }
+    int t = 0;
+    for (int j = 0; j < n; ++j)
+    {
+        for (int i = 0; i < n; ++i)
+        {
+            ng_index a = j*(n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+            ng_index q[6] = {a, b, c, a, c, d};
+            memcpy(tris + 6*t++, q, sizeof q);
+        }
+    }
+    ng_surface_input in = {(n + 1)*(n + 1), pts, 2*n*n, tris, NULL};
+    ng_surface *s = NULL;
+    assert_int_equal(ng_surface_build(&in, NULL, &s, NULL), NG_OK);
+    double worst = 0;
+    for (ng_index p = 0; p < 2*n*n; ++p)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            double c[3];
+            ng_surface_edge_coeff(s, p, k, c);
+            assert_true(norm3(c) == 0);
+        }
+        const double *a = pts + 3*tris[3*p], *b = pts + 3*tris[3*p + 1],
+                     *c = pts + 3*tris[3*p + 2];
+        for (double eta = 0; eta <= 1; eta += 0.125)
+        {
+            for (double zeta = 0; zeta <= eta; zeta += 0.125)
+            {
+                double x[3], flat[3];
+                ng_patch_point(s, p, eta, zeta, x);
+                for (int k = 0; k < 3; ++k)
+                {
+                    flat[k] = a[k]*(1 - eta) + b[k]*(eta - zeta) + c[k]*zeta;
+                }
+                worst = fmax(worst, dist3(x, flat));
+            }
+        }
+    }
+    REPORT("planar patch: max |x - flat| = %.2e", worst);
+    assert_true(worst < 1e-14*10);
+    ng_surface_destroy(s);
+}
+
+static void test_circular_arc(void **state)
+{
+    (void)state;
+    /* an arc of 22.5 degrees on the unit circle: c normal to d with
+     * |c| = tan(theta/2)|d|; max radial error of the edge curve about
+     * 1.9e-4 R against 1.9e-2 R for the chord (DESIGN.md) */
+    const double th = 22.5*TEST_PI/180;
+    double x0[3] = {1, 0, 0}, x1[3] = {cos(th), sin(th), 0};
+    double c[3];
+    assert_int_equal(ng_edge_coeff(x0, x1, x0, x1, NULL, c), NG_EDGE_EXACT);
+    double d[3] = {x1[0] - x0[0], x1[1] - x0[1], 0};
+    assert_true(fabs(dot3(c, d)) < 1e-15);
+    assert_true(fabs(norm3(c) - tan(th/2)*norm3(d)) < 1e-15);
+    double worst = 0, worst_flat = 0;
+    for (int i = 0; i <= 1000; ++i)
+    {
+        double t = i/1000.0, x[3], f[3];
+        for (int k = 0; k < 3; ++k)
+        {
+            x[k] = x0[k] + (d[k] - c[k])*t + c[k]*t*t;
+            f[k] = x0[k] + d[k]*t;
+        }
+        worst = fmax(worst, fabs(norm3(x) - 1));
+        worst_flat = fmax(worst_flat, fabs(norm3(f) - 1));
+    }
+    REPORT("22.5 deg arc: Nagata %.3e R, chord %.3e R", worst, worst_flat);
+    assert_true(fabs(worst - 1.9e-4) < 0.1e-4);
+    assert_true(fabs(worst_flat - 1.9e-2) < 0.1e-2);
+}
+
+/* The raw Nagata formula, no guard, for comparison. */
+static double raw_coeff_ratio(const double n0[3], const double n1[3], const double d[3])
+{
+    double a = dot3(n0, n1), den = 1 - a*a;
+    double f0 = (dot3(n0, d) + a*dot3(n1, d))/den, f1 = (a*dot3(n0, d) + dot3(n1, d))/den;
+    double c[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        c[k] = f0*n0[k] - f1*n1[k];
+    }
+    return norm3(c)/norm3(d);
+}
+
+static void check_guarded(const double n0[3], const double n1[3], const char *what)
+{
+    double x0[3] = {0, 0, 0}, x1[3] = {1, 0, 0}, d[3] = {1, 0, 0}, c[3];
+    double raw = raw_coeff_ratio(n0, n1, d);
+    ng_edge_guard g = ng_edge_coeff(x0, x1, n0, n1, NULL, c);
+    REPORT("%s: a = %.6f, raw |c|/|d| = %.1f, guarded |c|/|d| = %.3f, c.d/|d|^2 = %.3f",
+           what, dot3(n0, n1), raw, norm3(c), dot3(c, d));
+    assert_true(raw > 30);
+    assert_int_equal(g, NG_EDGE_LIMITED);
+    assert_true(norm3(c) <= 1.0 + 1e-15);
+    assert_true(fabs(dot3(c, d)) <= 0.5 + 1e-15);
+    /* the curve runs forward: tangents d -+ c have positive components on d */
+    assert_true(dot3(d, d) - dot3(c, d) > 0 && dot3(d, d) + dot3(c, d) > 0);
+}
+
+static void test_guard_near_parallel(void **state)
+{
+    (void)state;
+    /* normals tilted off the edge normal (n.d != 0) and 0.99995 parallel */
+    const double tilt = 0.3, phi = acos(0.99995);
+    double n0[3] = {sin(tilt), 0, cos(tilt)};
+    double n1[3] = {sin(tilt)*cos(phi), sin(tilt)*sin(phi), cos(tilt)};
+    /* rotate n1 about z by phi keeps n0.n1 = cos^2 + sin^2 cos(phi): solve for
+     * the angle giving a = 0.99995 exactly */
+    double cphi = (0.99995 - cos(tilt)*cos(tilt))/(sin(tilt)*sin(tilt));
+    n1[0] = sin(tilt)*cphi;
+    n1[1] = sin(tilt)*sqrt(1 - cphi*cphi);
+    assert_true(fabs(dot3(n0, n1) - 0.99995) < 1e-12);
+    check_guarded(n0, n1, "near-parallel normals");
+    double m1[3] = {-n1[0], -n1[1], -n1[2]};
+    check_guarded(n0, m1, "near-antiparallel normals");
+    /* exactly parallel: a straight edge */
+    double x0[3] = {0, 0, 0}, x1[3] = {1, 0, 0}, c[3];
+    assert_int_equal(ng_edge_coeff(x0, x1, n0, n0, NULL, c), NG_EDGE_PARALLEL);
+    assert_true(norm3(c) == 0);
+}
+
+static void test_flat_model(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(1, 2.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
+    double worst = 0;
+    for (size_t t = 0; t < m.n_triangles; ++t)
+    {
+        const double *a = m.points + 3*m.triangles[3*t];
+        const double *b = m.points + 3*m.triangles[3*t + 1];
+        const double *c = m.points + 3*m.triangles[3*t + 2];
+        double x[3], f[3];
+        ng_patch_point(s, (ng_index)t, 0.7, 0.2, x);
+        for (int k = 0; k < 3; ++k)
+        {
+            f[k] = a[k]*0.3 + b[k]*0.5 + c[k]*0.2;
+        }
+        worst = fmax(worst, dist3(x, f));
+    }
+    assert_true(worst < 1e-15*8);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+static void test_box_contains_patch(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(1, 1.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    for (size_t t = 0; t < m.n_triangles; ++t)
+    {
+        double lo[3], hi[3];
+        ng_patch_box(s, (ng_index)t, lo, hi);
+        for (double eta = 0; eta <= 1; eta += 0.05)
+        {
+            for (double zeta = 0; zeta <= eta + 1e-12; zeta += 0.05)
+            {
+                double x[3];
+                ng_patch_point(s, (ng_index)t, eta, zeta, x);
+                for (int k = 0; k < 3; ++k)
+                {
+                    assert_true(x[k] >= lo[k] - 1e-15 && x[k] <= hi[k] + 1e-15);
+                }
+            }
+        }
+    }
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+int run_patch_tests(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_vertices_and_normals_sphere),
+        cmocka_unit_test(test_planar_patch_is_flat),
+        cmocka_unit_test(test_circular_arc),
+        cmocka_unit_test(test_guard_near_parallel),
+        cmocka_unit_test(test_flat_model),
+        cmocka_unit_test(test_box_contains_patch),
+    };
+    return cmocka_run_group_tests_name("patch", tests, NULL, NULL);
+}

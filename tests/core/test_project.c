@@ -1,0 +1,338 @@
+/*
+ * test_project.c - closest-point projection of random points near a sphere and
+ * a cylinder, and the hierarchy against the brute-force reference.
+ *
+ * For every point: a face foot has P - x parallel to the normal to 1e-10
+ * relative; an edge foot has P - x normal to the edge; no point of a dense
+ * sample of the candidate patches is closer than the foot; the gap matches
+ * the exact distance to the analytical surface within the surface's
+ * interpolation error (measured on the same mesh, max over patch samples,
+ * times 1.5 for the sampling).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "tests.h"
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
+}
+
+static double norm3(const double a[3])
+{
+    return sqrt(dot3(a, a));
+}
+
+typedef double (*exact_gap)(const double p[3], double radius);
+
+static double sphere_gap(const double p[3], double r)
+{
+    return norm3(p) - r;
+}
+
+static double cylinder_gap(const double p[3], double r)
+{
+    return sqrt(p[0]*p[0] + p[1]*p[1]) - r;
+}
+
+static double interpolation_error(const ng_surface *s, exact_gap gap, double r)
+{
+    const int n = 16;
+    double worst = 0;
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        for (int i = 0; i <= n; ++i)
+        {
+            for (int j = 0; j <= i; ++j)
+            {
+                double x[3];
+                ng_patch_point(s, (ng_index)t, (double)i/n, (double)j/n, x);
+                worst = fmax(worst, fabs(gap(x, r)));
+            }
+        }
+    }
+    return worst;
+}
+
+/* Smallest distance from p to a 60 x 60 sample of patch t. */
+static double sampled_distance(const ng_surface *s, ng_index t, const double p[3])
+{
+    const int n = 60;
+    double best = HUGE_VAL;
+    for (int i = 0; i <= n; ++i)
+    {
+        for (int j = 0; j <= i; ++j)
+        {
+            double x[3], r[3];
+            ng_patch_point(s, t, (double)i/n, (double)j/n, x);
+            for (int k = 0; k < 3; ++k) r[k] = p[k] - x[k];
+            best = fmin(best, norm3(r));
+        }
+    }
+    return best;
+}
+
+typedef struct sweep_result
+{
+    int points, face, edge, vertex, maxiter;
+    double worst_parallel, worst_edge_kkt, worst_sample_gain, worst_gap_error;
+    double interp_error, mean_iterations;
+    int max_iterations;
+} sweep_result;
+
+static sweep_result project_sweep(const ng_surface *s, exact_gap gap, double r,
+                                  void (*sample)(unsigned long long *, double[3]),
+                                  int n_points, int n_dense)
+{
+    sweep_result res;
+    memset(&res, 0, sizeof res);
+    res.interp_error = interpolation_error(s, gap, r);
+    unsigned long long rng = 12345;
+    double h = ng_surface_length_scale(s);
+    ng_index cand[512];
+    long iters = 0;
+    for (int i = 0; i < n_points; ++i)
+    {
+        double p[3];
+        sample(&rng, p);
+        ng_projection pr;
+        ng_status st = ng_project_point(s, p, 0.3*r, -1, NULL, &pr);
+        assert_true(st == NG_OK || st == NG_ERR_MAXITER);
+        res.maxiter += st == NG_ERR_MAXITER;
+        ++res.points;
+        iters += pr.iterations;
+        res.max_iterations = pr.iterations > res.max_iterations ? pr.iterations
+                                                                 : res.max_iterations;
+        double d[3];
+        for (int k = 0; k < 3; ++k) d[k] = p[k] - pr.point[k];
+        double dist = norm3(d);
+        assert_true(fabs(dist - pr.distance) <= 1e-14*r);
+        if (pr.foot == NG_FOOT_FACE)
+        {
+            ++res.face;
+            double c[3] = {d[1]*pr.normal[2] - d[2]*pr.normal[1],
+                           d[2]*pr.normal[0] - d[0]*pr.normal[2],
+                           d[0]*pr.normal[1] - d[1]*pr.normal[0]};
+            res.worst_parallel = fmax(res.worst_parallel, norm3(c)/dist);
+        }
+        else if (pr.foot == NG_FOOT_EDGE)
+        {
+            ++res.edge;
+            /* P - x normal to the edge curve's tangent at the foot */
+            ng_patch_eval e;
+            ng_patch_evaluate(s, pr.patch, pr.eta, pr.zeta, &e);
+            double te[3];
+            if (pr.zeta <= 0) memcpy(te, e.x_eta, sizeof te);
+            else if (pr.eta >= 1) memcpy(te, e.x_zeta, sizeof te);
+            else for (int k = 0; k < 3; ++k) te[k] = e.x_eta[k] + e.x_zeta[k];
+            res.worst_edge_kkt = fmax(res.worst_edge_kkt,
+                                      fabs(dot3(d, te))/(norm3(te)*dist));
+        }
+        else
+        {
+            ++res.vertex;
+        }
+        if (i < n_dense)
+        {
+            size_t nc = ng_query_patches(s, p, dist + 1e-9*h, NG_SEARCH_BVH, cand, 512);
+            assert_true(nc <= 512);
+            for (size_t c = 0; c < nc; ++c)
+            {
+                double sd = sampled_distance(s, cand[c], p);
+                res.worst_sample_gain = fmax(res.worst_sample_gain, dist - sd);
+            }
+        }
+        res.worst_gap_error = fmax(res.worst_gap_error, fabs(pr.gap - gap(p, r)));
+    }
+    res.mean_iterations = (double)iters/n_points;
+    return res;
+}
+
+static void report_and_check(const char *name, const sweep_result *res, double r)
+{
+    REPORT("%s: %d points (%d face, %d edge, %d vertex feet), Newton mean %.2f max %d,"
+           " %d not converged", name, res->points, res->face, res->edge, res->vertex,
+           res->mean_iterations, res->max_iterations, res->maxiter);
+    REPORT("%s: worst |(P-x) x n|/|P-x| = %.2e, worst edge (P-x).t = %.2e, "
+           "sample closer by %.2e R", name, res->worst_parallel,
+           res->worst_edge_kkt, res->worst_sample_gain/r);
+    REPORT("%s: worst |gap - exact| = %.3e R, interpolation error %.3e R", name,
+           res->worst_gap_error/r, res->interp_error/r);
+    assert_int_equal(res->maxiter, 0);
+    assert_true(res->worst_parallel < 1e-10);
+    assert_true(res->worst_edge_kkt < 1e-10);
+    assert_true(res->worst_sample_gain <= 1e-12*r);
+    assert_true(res->worst_gap_error <= 1.5*res->interp_error);
+}
+
+static void sample_near_sphere(unsigned long long *rng, double p[3])
+{
+    double z = test_random(rng, -1, 1), phi = test_random(rng, 0, 2*TEST_PI);
+    double rad = test_random(rng, 0.9, 1.1);
+    double s = sqrt(1 - z*z);
+    p[0] = rad*s*cos(phi);
+    p[1] = rad*s*sin(phi);
+    p[2] = rad*z;
+}
+
+static void sample_near_cylinder(unsigned long long *rng, double p[3])
+{
+    /* away from the open ends (z in [0, 2 pi/6]) */
+    double th = test_random(rng, 0, 2*TEST_PI), rad = test_random(rng, 0.9, 1.1);
+    p[0] = rad*cos(th);
+    p[1] = rad*sin(th);
+    p[2] = test_random(rng, 0.15, 2*TEST_PI/6 - 0.15);
+}
+
+static void test_project_sphere(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(3, 1.0);
+    ng_normal_weighting kinds[2] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE};
+    const char *names[2] = {"sphere, exact normals", "sphere, angle normals"};
+    for (int k = 0; k < 2; ++k)
+    {
+        ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, kinds[k]);
+        sweep_result res = project_sweep(s, sphere_gap, 1.0, sample_near_sphere, 4000, 400);
+        report_and_check(names[k], &res, 1.0);
+        ng_surface_destroy(s);
+    }
+    test_mesh_free(&m);
+}
+
+static void test_project_cylinder(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_cylinder(48, 8, 1.0, 0, 2*TEST_PI, 2*TEST_PI/48, 0);
+    ng_normal_weighting kinds[2] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE};
+    const char *names[2] = {"cylinder, exact normals", "cylinder, angle normals"};
+    for (int k = 0; k < 2; ++k)
+    {
+        ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, kinds[k]);
+        sweep_result res = project_sweep(s, cylinder_gap, 1.0, sample_near_cylinder, 4000, 400);
+        report_and_check(names[k], &res, 1.0);
+        ng_surface_destroy(s);
+    }
+    test_mesh_free(&m);
+}
+
+static void test_flat_projection_is_exact(void **state)
+{
+    (void)state;
+    /* flat mode: the foot is the closest point of the flat triangles, found
+     * without Newton iterations; check against the dense sample */
+    test_mesh m = test_mesh_sphere(2, 1.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
+    unsigned long long rng = 99;
+    for (int i = 0; i < 300; ++i)
+    {
+        double p[3];
+        sample_near_sphere(&rng, p);
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, 0.5, -1, NULL, &pr), NG_OK);
+        assert_int_equal(pr.iterations, 0);
+        ng_index cand[256];
+        size_t nc = ng_query_patches(s, p, pr.distance + 1e-9, NG_SEARCH_BVH, cand, 256);
+        for (size_t c = 0; c < nc; ++c)
+        {
+            assert_true(sampled_distance(s, cand[c], p) >= pr.distance - 1e-12);
+        }
+    }
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+static int same_candidates(const ng_surface *s, const double p[3], double radius)
+{
+    static ng_index a[4096], b[4096];
+    size_t na = ng_query_patches(s, p, radius, NG_SEARCH_BVH, a, 4096);
+    size_t nb = ng_query_patches(s, p, radius, NG_SEARCH_BRUTE_FORCE, b, 4096);
+    return na == nb && na <= 4096 && memcmp(a, b, na*sizeof *a) == 0;
+}
+
+static void test_bvh_equals_brute_force(void **state)
+{
+    (void)state;
+    /* 100000 random queries in and around a sphere of 5120 patches, radii
+     * from 1e-3 to 0.5 R: identical candidate sets; projections agree */
+    test_mesh m = test_mesh_sphere(4, 1.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    unsigned long long rng = 2024;
+    int mismatches = 0;
+    size_t total = 0;
+    for (int i = 0; i < 100000; ++i)
+    {
+        double p[3] = {test_random(&rng, -1.3, 1.3), test_random(&rng, -1.3, 1.3),
+                       test_random(&rng, -1.3, 1.3)};
+        double radius = exp(test_random(&rng, log(1e-3), log(0.5)));
+        mismatches += !same_candidates(s, p, radius);
+        total += ng_query_patches(s, p, radius, NG_SEARCH_BVH, NULL, 0);
+    }
+    REPORT("BVH vs brute force: 100000 queries, %zu candidates in all, %d mismatches",
+           total, mismatches);
+    assert_int_equal(mismatches, 0);
+    assert_true(total > 100000);
+
+    ng_project_config brute = ng_project_config_default();
+    brute.search = NG_SEARCH_BRUTE_FORCE;
+    double worst = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        double p[3];
+        sample_near_sphere(&rng, p);
+        ng_projection a, b;
+        ng_status sa = ng_project_point(s, p, 0.2, -1, NULL, &a);
+        ng_status sb = ng_project_point(s, p, 0.2, -1, &brute, &b);
+        assert_int_equal(sa, sb);
+        worst = fmax(worst, fabs(a.gap - b.gap));
+    }
+    REPORT("BVH vs brute force projection: worst gap difference %.2e", worst);
+    assert_true(worst < 1e-14);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+static void test_radius_and_warm_start(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(3, 1.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    double far[3] = {3, 0, 0};
+    ng_projection pr;
+    /* nothing within 1: not found, finite, no patch tested */
+    assert_int_equal(ng_project_point(s, far, 1.0, -1, NULL, &pr), NG_NOT_FOUND);
+    assert_int_equal(pr.patch, -1);
+    assert_true(pr.gap == 1.0 && pr.patches_tested == 0);
+    /* within 2.5: found at distance ~2 */
+    assert_int_equal(ng_project_point(s, far, 2.5, -1, NULL, &pr), NG_OK);
+    assert_true(fabs(pr.gap - 2) < 1e-3);
+    /* warm start from the answer: same answer, no more patches than cold */
+    ng_projection cold, warm;
+    double p[3] = {0.3, 0.5, 0.85};
+    ng_project_point(s, p, 0.5, -1, NULL, &cold);
+    ng_project_point(s, p, 0.5, cold.patch, NULL, &warm);
+    assert_int_equal(warm.patch, cold.patch);
+    assert_true(fabs(warm.gap - cold.gap) < 1e-15);
+    assert_true(warm.patches_tested <= cold.patches_tested);
+    REPORT("patches tested: cold %d, warm %d", cold.patches_tested, warm.patches_tested);
+    /* invalid input: finite result, invalid status */
+    double bad[3] = {NAN, 0, 0};
+    assert_int_equal(ng_project_point(s, bad, 1.0, -1, NULL, &pr), NG_ERR_INVALID);
+    assert_true(isfinite(pr.gap) && isfinite(pr.point[0]));
+    assert_int_equal(ng_project_point(s, p, -1.0, -1, NULL, &pr), NG_ERR_INVALID);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+int run_project_tests(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_project_sphere),
+        cmocka_unit_test(test_project_cylinder),
+        cmocka_unit_test(test_flat_projection_is_exact),
+        cmocka_unit_test(test_bvh_equals_brute_force),
+        cmocka_unit_test(test_radius_and_warm_start),
+    };
+    return cmocka_run_group_tests_name("project", tests, NULL, NULL);
+}

@@ -1,0 +1,212 @@
+/*
+ * test_surface.c - validation of the caller's surface: each bad input gives
+ * its status and names the first bad item; good input builds with the
+ * expected edge, boundary and crease counts.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "tests.h"
+
+/* Two triangles forming the unit square in z = 0, plus room to break it. */
+static double square_points[5*3] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 2, 2, 2};
+static const ng_index square_tris[2*3] = {0, 1, 2, 0, 2, 3};
+
+static ng_status build_status(const double *points, size_t np, const ng_index *tris,
+                              size_t nt, long *bad)
+{
+    ng_surface_input in = {np, points, nt, tris, NULL};
+    ng_surface *s = (ng_surface *)0x1;
+    ng_surface_info info;
+    ng_status st = ng_surface_build(&in, NULL, &s, &info);
+    assert_int_equal(st, info.status);
+    if (st != NG_OK)
+    {
+        assert_null(s);
+    }
+    ng_surface_destroy(s);
+    *bad = info.bad_item;
+    return st;
+}
+
+static void test_valid_square(void **state)
+{
+    (void)state;
+    ng_surface_input in = {4, square_points, 2, square_tris, NULL};
+    ng_surface *s = NULL;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, NULL, &s, &info), NG_OK);
+    assert_int_equal(info.n_edges, 5);
+    assert_int_equal(info.n_boundary_edges, 4);
+    assert_int_equal(info.n_crease_edges, 0);
+    assert_int_equal(info.bad_item, -1);
+    assert_int_equal(ng_surface_neighbour(s, 0, 2, NULL), 1);
+    assert_int_equal(ng_surface_neighbour(s, 0, 0, NULL), -1);
+    ng_surface_destroy(s);
+}
+
+static void test_nonfinite_point(void **state)
+{
+    (void)state;
+    double p[12];
+    memcpy(p, square_points, sizeof p);
+    p[7] = NAN; /* point 2, y */
+    long bad;
+    assert_int_equal(build_status(p, 4, square_tris, 2, &bad), NG_ERR_NONFINITE);
+    assert_int_equal(bad, 2);
+    p[7] = INFINITY;
+    assert_int_equal(build_status(p, 4, square_tris, 2, &bad), NG_ERR_NONFINITE);
+    assert_int_equal(bad, 2);
+}
+
+static void test_index_out_of_range(void **state)
+{
+    (void)state;
+    ng_index t[6] = {0, 1, 2, 0, 2, 4};
+    long bad;
+    assert_int_equal(build_status(square_points, 4, t, 2, &bad), NG_ERR_INDEX);
+    assert_int_equal(bad, 1);
+    t[5] = -1;
+    assert_int_equal(build_status(square_points, 4, t, 2, &bad), NG_ERR_INDEX);
+    assert_int_equal(bad, 1);
+}
+
+static void test_zero_area(void **state)
+{
+    (void)state;
+    /* triangle 1 collinear: points 0, 1 and (2,0,0) */
+    double p[15] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 2, 0, 0};
+    ng_index t[6] = {0, 1, 2, 0, 1, 4};
+    long bad;
+    assert_int_equal(build_status(p, 5, t, 2, &bad), NG_ERR_ZERO_AREA);
+    assert_int_equal(bad, 1);
+    ng_index rep[6] = {0, 1, 2, 0, 2, 2}; /* repeated index */
+    assert_int_equal(build_status(p, 5, rep, 2, &bad), NG_ERR_ZERO_AREA);
+    assert_int_equal(bad, 1);
+}
+
+static void test_sliver_is_accepted(void **state)
+{
+    (void)state;
+    /* aspect ratio 1e-8: thin, not zero */
+    double p[9] = {0, 0, 0, 1, 0, 0, 0.5, 1e-8, 0};
+    ng_index t[3] = {0, 1, 2};
+    long bad;
+    assert_int_equal(build_status(p, 3, t, 1, &bad), NG_OK);
+}
+
+static void test_unused_point(void **state)
+{
+    (void)state;
+    long bad;
+    assert_int_equal(build_status(square_points, 5, square_tris, 2, &bad),
+                     NG_ERR_UNUSED_POINT);
+    assert_int_equal(bad, 4);
+}
+
+static void test_nonmanifold(void **state)
+{
+    (void)state;
+    ng_index t[9] = {0, 1, 2, 0, 2, 3, 2, 0, 4}; /* edge 0-2 three times */
+    long bad;
+    assert_int_equal(build_status(square_points, 5, t, 3, &bad), NG_ERR_NONMANIFOLD);
+    assert_int_equal(bad, 2);
+}
+
+static void test_orientation(void **state)
+{
+    (void)state;
+    ng_index t[6] = {0, 1, 2, 0, 3, 2}; /* second triangle reversed */
+    long bad;
+    assert_int_equal(build_status(square_points, 4, t, 2, &bad), NG_ERR_ORIENTATION);
+    assert_int_equal(bad, 1);
+}
+
+static void test_invalid_arguments(void **state)
+{
+    (void)state;
+    ng_surface *s = NULL;
+    ng_surface_input in = {4, square_points, 2, square_tris, NULL};
+    ng_surface_config cfg = ng_surface_config_default();
+    cfg.feature_angle = 190;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, NULL), NG_ERR_INVALID);
+    cfg = ng_surface_config_default();
+    cfg.normals = NG_NORMALS_SUPPLIED; /* but no normals given */
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, NULL), NG_ERR_INVALID);
+    assert_int_equal(ng_surface_build(NULL, NULL, &s, NULL), NG_ERR_INVALID);
+    assert_null(s);
+    double zero_normals[12] = {0};
+    in.point_normals = zero_normals;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_ERR_DEGENERATE);
+    assert_int_equal(info.bad_item, 0);
+}
+
+static void test_strerror(void **state)
+{
+    (void)state;
+    for (int st = 0; st < NG_STATUS_COUNT; ++st)
+    {
+        assert_non_null(ng_strerror((ng_status)st));
+        assert_string_not_equal(ng_strerror((ng_status)st), "unknown status");
+    }
+    assert_string_equal(ng_strerror((ng_status)999), "unknown status");
+}
+
+static void test_box_creases(void **state)
+{
+    (void)state;
+    /* a closed cube: 12 cube edges of 3 mesh edges each are creases at 60 deg,
+     * no boundary; with feature angle 180 nothing is a crease */
+    test_mesh m = test_mesh_box(3, 1, 2, 3);
+    ng_surface_input in = test_mesh_input(&m);
+    ng_surface *s = NULL;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, NULL, &s, &info), NG_OK);
+    assert_int_equal(info.n_boundary_edges, 0);
+    assert_int_equal(info.n_crease_edges, 36);
+    ng_surface_destroy(s);
+    ng_surface_config cfg = ng_surface_config_default();
+    cfg.feature_angle = 180;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
+    assert_int_equal(info.n_crease_edges, 0);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+static void test_input_is_copied(void **state)
+{
+    (void)state;
+    test_mesh m = test_mesh_sphere(1, 1.0);
+    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    double before[3], after[3];
+    ng_patch_point(s, 3, 0.5, 0.25, before);
+    for (size_t i = 0; i < 3*m.n_points; ++i)
+    {
+        m.points[i] = 1e9; /* the caller's arrays are the caller's */
+    }
+    ng_patch_point(s, 3, 0.5, 0.25, after);
+    assert_memory_equal(before, after, sizeof before);
+    assert_true(ng_surface_bytes(s) > 100*m.n_triangles);
+    ng_surface_destroy(s);
+    test_mesh_free(&m);
+}
+
+int run_surface_tests(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_valid_square),
+        cmocka_unit_test(test_nonfinite_point),
+        cmocka_unit_test(test_index_out_of_range),
+        cmocka_unit_test(test_zero_area),
+        cmocka_unit_test(test_sliver_is_accepted),
+        cmocka_unit_test(test_unused_point),
+        cmocka_unit_test(test_nonmanifold),
+        cmocka_unit_test(test_orientation),
+        cmocka_unit_test(test_invalid_arguments),
+        cmocka_unit_test(test_strerror),
+        cmocka_unit_test(test_box_creases),
+        cmocka_unit_test(test_input_is_copied),
+    };
+    return cmocka_run_group_tests_name("surface", tests, NULL, NULL);
+}

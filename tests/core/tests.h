@@ -1,0 +1,30 @@
+/*
+ * tests.h - the core's test groups (cmocka), run by main.c.
+ */
+#ifndef NAGATA_TESTS_H
+#define NAGATA_TESTS_H
+
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include <cmocka.h>
+
+#include "meshes.h"
+
+int run_surface_tests(void);
+int run_patch_tests(void);
+int run_convergence_tests(void);
+int run_project_tests(void);
+int run_hardcase_tests(void);
+
+/* Figures a test measured, printed as "# name: value" lines (TAP comments),
+ * so tests/Alltest and a reader see them. */
+#define REPORT(...) (printf("# " __VA_ARGS__), printf("\n"), fflush(stdout))
+
+#define TEST_PI 3.14159265358979323846
+
+#endif
