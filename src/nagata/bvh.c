@@ -70,7 +70,7 @@ static void node_bounds(const ng_surface *s, ng_bvh_node *node)
 ng_status ng_bvh_build(ng_surface *s)
 {
     size_t nt = s->n_tris;
-    size_t cap = 2*(nt/NG_LEAF_SIZE + 1) + 1;
+    size_t cap = 2*nt + 1; /* a binary tree over nt leaves at most */
     s->order = malloc(nt*sizeof *s->order);
     s->nodes = malloc(cap*sizeof *s->nodes);
     if (!s->order || !s->nodes)
@@ -120,7 +120,7 @@ ng_status ng_bvh_build(ng_surface *s)
 
         if (n_nodes + 2 > cap || depth + 2 > NG_STACK_DEPTH)
         {
-            continue; /* cannot happen for median splits; stay a leaf */
+            continue; /* cannot happen: stay a leaf */
         }
         ng_bvh_node *left = &s->nodes[n_nodes], *right = &s->nodes[n_nodes + 1];
         left->first = node->first;
@@ -136,6 +136,11 @@ ng_status ng_bvh_build(ng_surface *s)
         n_nodes += 2;
     }
     s->n_nodes = n_nodes;
+    ng_bvh_node *fit = realloc(s->nodes, n_nodes*sizeof *s->nodes);
+    if (fit)
+    {
+        s->nodes = fit;
+    }
     return NG_OK;
 }
 

@@ -64,15 +64,15 @@ static double fit_slope(const double *h, const double *e, int n)
     return (n*sxy - sx*sy)/(n*sxx - sx*sx);
 }
 
-static void run_study(const char *name, study *st, test_mesh (*make)(int),
+static void run_study(const char *name, study *st, ng_shape (*make)(int),
                       radial_error err, double radius)
 {
     for (int l = 0; l < st->levels; ++l)
     {
-        test_mesh m = make(l);
-        ng_surface *flat = test_mesh_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
-        ng_surface *exact = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED);
-        ng_surface *comp = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+        ng_shape m = make(l);
+        ng_surface *flat = test_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
+        ng_surface *exact = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED);
+        ng_surface *comp = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
         st->h[l] = ng_surface_length_scale(flat);
         st->flat[l] = max_error(flat, err, radius);
         st->exact[l] = max_error(exact, err, radius);
@@ -84,7 +84,7 @@ static void run_study(const char *name, study *st, test_mesh (*make)(int),
         ng_surface_destroy(flat);
         ng_surface_destroy(exact);
         ng_surface_destroy(comp);
-        test_mesh_free(&m);
+        ng_shape_free(&m);
     }
     int a = st->levels - 2, b = st->levels - 1;
     REPORT("%s order (finest pair / fit): flat %.2f / %.2f, Nagata exact normals "
@@ -107,17 +107,17 @@ static void check_study(const study *st)
     }
 }
 
-static test_mesh sphere_level(int l)
+static ng_shape sphere_level(int l)
 {
-    return test_mesh_sphere(l + 1, 1.0);
+    return ng_shape_sphere(l + 1, 1.0);
 }
 
-static test_mesh cylinder_level(int l)
+static ng_shape cylinder_level(int l)
 {
     /* full circle, n_theta = 12*2^l, height refined with it (aspect fixed) */
     int n = 12 << l;
     double dz = 2*TEST_PI/n;
-    return test_mesh_cylinder(n, n/6, 1.0, 0, 2*TEST_PI, dz, 0);
+    return ng_shape_cylinder(n, n/6, 1.0, 0, 2*TEST_PI, dz, 0);
 }
 
 static void test_sphere_convergence(void **state)

@@ -27,8 +27,8 @@ static double dist3(const double a[3], const double b[3])
 static void test_point_on_edge(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(2, 1.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_shape m = ng_shape_sphere(2, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
     double worst_foot = 0, worst_dist = 0;
     for (ng_index t = 0; t < 40; ++t)
     {
@@ -50,14 +50,14 @@ static void test_point_on_edge(void **state)
     assert_true(worst_foot < 1e-4);
     assert_true(worst_dist < 1e-6);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_point_on_vertex(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(2, 1.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED);
+    ng_shape m = ng_shape_sphere(2, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED);
     double worst_foot = 0, worst_dist = 0;
     for (size_t v = 0; v < 60; ++v)
     {
@@ -75,14 +75,14 @@ static void test_point_on_vertex(void **state)
     assert_true(worst_foot < 1e-9);
     assert_true(worst_dist < 1e-12);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 /* The rigid exterior tube of the compressed-tube case: a 90 degree strip of
  * 40 facets, radius 65, one row of height 1, normals facing the axis. */
-static test_mesh tube_strip(void)
+static ng_shape tube_strip(void)
 {
-    return test_mesh_cylinder(40, 1, 65.0, 0, TEST_PI/2, 1.0, 1);
+    return ng_shape_cylinder(40, 1, 65.0, 0, TEST_PI/2, 1.0, 1);
 }
 
 /* Count points outside the tool (r < R, anywhere around the strip, also past
@@ -94,9 +94,9 @@ static int false_penetrations(const ng_surface *s, double *worst)
     *worst = 0;
     for (int i = 0; i < 20000; ++i)
     {
-        double th = test_random(&rng, -20, 110)*TEST_PI/180;
-        double r = test_random(&rng, 55, 65 - 1e-3);
-        double p[3] = {r*cos(th), r*sin(th), test_random(&rng, -0.5, 1.5)};
+        double th = ng_shape_random(&rng, -20, 110)*TEST_PI/180;
+        double r = ng_shape_random(&rng, 55, 65 - 1e-3);
+        double p[3] = {r*cos(th), r*sin(th), ng_shape_random(&rng, -0.5, 1.5)};
         ng_projection pr;
         ng_status st = ng_project_point(s, p, 20, -1, NULL, &pr);
         assert_true(st == NG_OK || st == NG_NOT_FOUND);
@@ -110,7 +110,7 @@ static int false_penetrations(const ng_surface *s, double *worst)
     return count;
 }
 
-static double max_coeff_ratio(const ng_surface *s, const test_mesh *m)
+static double max_coeff_ratio(const ng_surface *s, const ng_shape *m)
 {
     double worst = 0;
     for (size_t t = 0; t < m->n_triangles; ++t)
@@ -130,8 +130,8 @@ static double max_coeff_ratio(const ng_surface *s, const test_mesh *m)
 static void test_beyond_open_boundary(void **state)
 {
     (void)state;
-    test_mesh m = tube_strip();
-    ng_surface_input in = test_mesh_input(&m);
+    ng_shape m = tube_strip();
+    ng_surface_input in = ng_shape_input(&m);
     ng_surface_config cfg = ng_surface_config_default();
     ng_surface *s = NULL;
 
@@ -162,8 +162,8 @@ static void test_beyond_open_boundary(void **state)
     double worst_gap = 0;
     for (int i = 0; i < 2000; ++i)
     {
-        double th = test_random(&rng, 1, 89)*TEST_PI/180, r = test_random(&rng, 65.01, 66);
-        double p[3] = {r*cos(th), r*sin(th), test_random(&rng, 0.05, 0.95)};
+        double th = ng_shape_random(&rng, 1, 89)*TEST_PI/180, r = ng_shape_random(&rng, 65.01, 66);
+        double p[3] = {r*cos(th), r*sin(th), ng_shape_random(&rng, 0.05, 0.95)};
         ng_projection pr;
         assert_int_equal(ng_project_point(s, p, 20, -1, NULL, &pr), NG_OK);
         assert_false(pr.beyond_boundary);
@@ -176,7 +176,7 @@ static void test_beyond_open_boundary(void **state)
     REPORT("open strip: worst |gap - (R - r)| inside the tool %.2e (R = 65)", worst_gap);
     assert_true(worst_gap < 1e-3);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_focal_point(void **state)
@@ -184,8 +184,8 @@ static void test_focal_point(void **state)
     (void)state;
     /* centre of a sphere, points of a cylinder's axis: every surface point
      * is (nearly) equally far; Newton's Hessian is singular there */
-    test_mesh sph = test_mesh_sphere(2, 1.0);
-    ng_surface *s = test_mesh_build(&sph, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_shape sph = ng_shape_sphere(2, 1.0);
+    ng_surface *s = test_build(&sph, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
     double centre[3] = {0, 0, 0};
     ng_projection pr;
     ng_status st = ng_project_point(s, centre, 2.0, -1, NULL, &pr);
@@ -194,10 +194,10 @@ static void test_focal_point(void **state)
     assert_true(st == NG_OK);
     assert_true(isfinite(pr.gap) && fabs(pr.gap + 1) < 2e-3);
     ng_surface_destroy(s);
-    test_mesh_free(&sph);
+    ng_shape_free(&sph);
 
-    test_mesh cyl = test_mesh_cylinder(32, 4, 1.0, 0, 2*TEST_PI, 0.2, 0);
-    s = test_mesh_build(&cyl, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_shape cyl = ng_shape_cylinder(32, 4, 1.0, 0, 2*TEST_PI, 0.2, 0);
+    s = test_build(&cyl, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
     for (int i = 0; i <= 8; ++i)
     {
         double p[3] = {0, 0, 0.1*i};
@@ -207,7 +207,7 @@ static void test_focal_point(void **state)
         assert_true(isfinite(pr.normal[0]) && fabs(norm3(pr.normal) - 1) < 1e-12);
     }
     ng_surface_destroy(s);
-    test_mesh_free(&cyl);
+    ng_shape_free(&cyl);
 }
 
 static void test_sliver_triangles(void **state)
@@ -225,11 +225,11 @@ static void test_sliver_triangles(void **state)
     for (int i = 0; i < 5000; ++i)
     {
         /* half the points in the sliver's band, y in [0, 2e-7] */
-        double p[3] = {test_random(&rng, 0, 1), test_random(&rng, 0, 2e-7),
-                       test_random(&rng, -0.1, 0.1)};
+        double p[3] = {ng_shape_random(&rng, 0, 1), ng_shape_random(&rng, 0, 2e-7),
+                       ng_shape_random(&rng, -0.1, 0.1)};
         if (i%2)
         {
-            p[1] = test_random(&rng, 0, 1);
+            p[1] = ng_shape_random(&rng, 0, 1);
         }
         ng_projection pr;
         assert_int_equal(ng_project_point(s, p, 1.0, -1, NULL, &pr), NG_OK);
@@ -251,7 +251,7 @@ static void test_near_antiparallel_normals(void **state)
     (void)state;
     /* a strip whose supplied normals flip almost over between the two rows:
      * the guard must keep every patch finite and near its triangle */
-    test_mesh m = test_mesh_cylinder(6, 1, 1.0, 0, 0.6, 0.3, 0);
+    ng_shape m = ng_shape_cylinder(6, 1, 1.0, 0, 0.6, 0.3, 0);
     for (size_t v = 0; v < m.n_points; ++v)
     {
         double *n = m.normals + 3*v;
@@ -263,7 +263,7 @@ static void test_near_antiparallel_normals(void **state)
             memcpy(n, r, sizeof r);
         }
     }
-    ng_surface_input in = test_mesh_input(&m);
+    ng_surface_input in = ng_shape_input(&m);
     ng_surface_config cfg = ng_surface_config_default();
     cfg.normals = NG_NORMALS_SUPPLIED;
     ng_surface *s = NULL;
@@ -276,8 +276,8 @@ static void test_near_antiparallel_normals(void **state)
     unsigned long long rng = 11;
     for (int i = 0; i < 2000; ++i)
     {
-        double th = test_random(&rng, -0.1, 0.7), r = test_random(&rng, 0.8, 1.2);
-        double p[3] = {r*cos(th), r*sin(th), test_random(&rng, -0.1, 0.4)};
+        double th = ng_shape_random(&rng, -0.1, 0.7), r = ng_shape_random(&rng, 0.8, 1.2);
+        double p[3] = {r*cos(th), r*sin(th), ng_shape_random(&rng, -0.1, 0.4)};
         ng_projection pr;
         ng_status st = ng_project_point(s, p, 1.0, -1, NULL, &pr);
         assert_true(st == NG_OK || st == NG_NOT_FOUND);
@@ -285,7 +285,7 @@ static void test_near_antiparallel_normals(void **state)
         assert_true(pr.distance <= 1.0);
     }
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 /* Signed distance to the box [0,1]x[0,2]x[0,3], positive outside. */
@@ -310,8 +310,8 @@ static void test_crease(void **state)
     /* a cube: at the default feature angle its 90 degree edges are creases,
      * each face keeps its own normal and stays exactly flat; without
      * creases the corners are rounded off */
-    test_mesh m = test_mesh_box(4, 1, 2, 3);
-    ng_surface_input in = test_mesh_input(&m);
+    ng_shape m = ng_shape_box(4, 1, 2, 3);
+    ng_surface_input in = ng_shape_input(&m);
     ng_surface *s = NULL;
     assert_int_equal(ng_surface_build(&in, NULL, &s, NULL), NG_OK);
     ng_surface_config smooth_cfg = ng_surface_config_default();
@@ -322,8 +322,8 @@ static void test_crease(void **state)
     double worst = 0, worst_smooth = 0;
     for (int i = 0; i < 5000; ++i)
     {
-        double p[3] = {test_random(&rng, -0.3, 1.3), test_random(&rng, -0.3, 2.3),
-                       test_random(&rng, -0.3, 3.3)};
+        double p[3] = {ng_shape_random(&rng, -0.3, 1.3), ng_shape_random(&rng, -0.3, 2.3),
+                       ng_shape_random(&rng, -0.3, 3.3)};
         if (box_distance(p) < -0.25)
         {
             continue; /* deep inside: equidistant from several faces */
@@ -340,7 +340,7 @@ static void test_crease(void **state)
     assert_true(worst_smooth > 1e-2);
     ng_surface_destroy(s);
     ng_surface_destroy(smooth);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_crease_tangent_edges(void **state)
@@ -349,8 +349,8 @@ static void test_crease_tangent_edges(void **state)
     /* every edge of a sphere a crease (feature angle below the facet angle),
      * crease edges along the crease tangents: the two patches of each edge
      * share its curve (watertight) */
-    test_mesh m = test_mesh_sphere(2, 1.0);
-    ng_surface_input in = test_mesh_input(&m);
+    ng_shape m = ng_shape_sphere(2, 1.0);
+    ng_surface_input in = ng_shape_input(&m);
     ng_surface_config cfg = ng_surface_config_default();
     cfg.feature_angle = 1;
     cfg.crease_edges = NG_CREASE_TANGENT;
@@ -375,7 +375,7 @@ static void test_crease_tangent_edges(void **state)
     REPORT("tangent crease edges: neighbours' edge curves apart by %.2e", worst);
     assert_true(worst < 1e-12);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 int run_hardcase_tests(void)

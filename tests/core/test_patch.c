@@ -27,7 +27,7 @@ static double dist3(const double a[3], const double b[3])
 /* For every patch: x at the corners equals the vertices, and x_eta, x_zeta
  * are orthogonal to the corner normal at each corner (patch normal = vertex
  * normal).  Returns the worst |tangent.n|/|tangent|. */
-static double check_interpolation(const ng_surface *s, const test_mesh *m)
+static double check_interpolation(const ng_surface *s, const ng_shape *m)
 {
     const double corners[3][2] = {{0, 0}, {1, 0}, {1, 1}};
     double worst = 0;
@@ -52,18 +52,18 @@ static double check_interpolation(const ng_surface *s, const test_mesh *m)
 static void test_vertices_and_normals_sphere(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(2, 1.0);
+    ng_shape m = ng_shape_sphere(2, 1.0);
     ng_normal_weighting kinds[3] = {NG_NORMALS_ANGLE, NG_NORMALS_EQUAL, NG_NORMALS_SUPPLIED};
     for (int i = 0; i < 3; ++i)
     {
-        ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, kinds[i]);
+        ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[i]);
         assert_int_equal(ng_surface_get_info(s)->n_guarded_edges, 0);
         double worst = check_interpolation(s, &m);
         REPORT("sphere, weighting %d: worst |x_a.n|/|x_a| at vertices %.2e", i, worst);
         assert_true(worst < 1e-12);
         ng_surface_destroy(s);
     }
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_planar_patch_is_flat(void **state)
@@ -80,8 +80,8 @@ static void test_planar_patch_is_flat(void **state)
     {
         for (int i = 0; i <= n; ++i)
         {
-            double u = i + (i > 0 && i < n ? test_random(&rng, -0.3, 0.3) : 0);
-            double v = j + (j > 0 && j < n ? test_random(&rng, -0.3, 0.3) : 0);
+            double u = i + (i > 0 && i < n ? ng_shape_random(&rng, -0.3, 0.3) : 0);
+            double v = j + (j > 0 && j < n ? ng_shape_random(&rng, -0.3, 0.3) : 0);
             for (int k = 0; k < 3; ++k)
             {
                 pts[3*(j*(n + 1) + i) + k] = 5 + u*e1[k] + v*e2[k];
@@ -214,8 +214,8 @@ static void test_guard_near_parallel(void **state)
 static void test_flat_model(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(1, 2.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
+    ng_shape m = ng_shape_sphere(1, 2.0);
+    ng_surface *s = test_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
     double worst = 0;
     for (size_t t = 0; t < m.n_triangles; ++t)
     {
@@ -232,14 +232,14 @@ static void test_flat_model(void **state)
     }
     assert_true(worst < 1e-15*8);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_box_contains_patch(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(1, 1.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_shape m = ng_shape_sphere(1, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
     for (size_t t = 0; t < m.n_triangles; ++t)
     {
         double lo[3], hi[3];
@@ -258,7 +258,7 @@ static void test_box_contains_patch(void **state)
         }
     }
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 int run_patch_tests(void)

@@ -168,8 +168,8 @@ static void report_and_check(const char *name, const sweep_result *res, double r
 
 static void sample_near_sphere(unsigned long long *rng, double p[3])
 {
-    double z = test_random(rng, -1, 1), phi = test_random(rng, 0, 2*TEST_PI);
-    double rad = test_random(rng, 0.9, 1.1);
+    double z = ng_shape_random(rng, -1, 1), phi = ng_shape_random(rng, 0, 2*TEST_PI);
+    double rad = ng_shape_random(rng, 0.9, 1.1);
     double s = sqrt(1 - z*z);
     p[0] = rad*s*cos(phi);
     p[1] = rad*s*sin(phi);
@@ -179,42 +179,42 @@ static void sample_near_sphere(unsigned long long *rng, double p[3])
 static void sample_near_cylinder(unsigned long long *rng, double p[3])
 {
     /* away from the open ends (z in [0, 2 pi/6]) */
-    double th = test_random(rng, 0, 2*TEST_PI), rad = test_random(rng, 0.9, 1.1);
+    double th = ng_shape_random(rng, 0, 2*TEST_PI), rad = ng_shape_random(rng, 0.9, 1.1);
     p[0] = rad*cos(th);
     p[1] = rad*sin(th);
-    p[2] = test_random(rng, 0.15, 2*TEST_PI/6 - 0.15);
+    p[2] = ng_shape_random(rng, 0.15, 2*TEST_PI/6 - 0.15);
 }
 
 static void test_project_sphere(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(3, 1.0);
+    ng_shape m = ng_shape_sphere(3, 1.0);
     ng_normal_weighting kinds[2] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE};
     const char *names[2] = {"sphere, exact normals", "sphere, angle normals"};
     for (int k = 0; k < 2; ++k)
     {
-        ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, kinds[k]);
+        ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[k]);
         sweep_result res = project_sweep(s, sphere_gap, 1.0, sample_near_sphere, 4000, 400);
         report_and_check(names[k], &res, 1.0);
         ng_surface_destroy(s);
     }
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_project_cylinder(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_cylinder(48, 8, 1.0, 0, 2*TEST_PI, 2*TEST_PI/48, 0);
+    ng_shape m = ng_shape_cylinder(48, 8, 1.0, 0, 2*TEST_PI, 2*TEST_PI/48, 0);
     ng_normal_weighting kinds[2] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE};
     const char *names[2] = {"cylinder, exact normals", "cylinder, angle normals"};
     for (int k = 0; k < 2; ++k)
     {
-        ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, kinds[k]);
+        ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[k]);
         sweep_result res = project_sweep(s, cylinder_gap, 1.0, sample_near_cylinder, 4000, 400);
         report_and_check(names[k], &res, 1.0);
         ng_surface_destroy(s);
     }
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_flat_projection_is_exact(void **state)
@@ -222,8 +222,8 @@ static void test_flat_projection_is_exact(void **state)
     (void)state;
     /* flat mode: the foot is the closest point of the flat triangles, found
      * without Newton iterations; check against the dense sample */
-    test_mesh m = test_mesh_sphere(2, 1.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
+    ng_shape m = ng_shape_sphere(2, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_FLAT, NG_NORMALS_ANGLE);
     unsigned long long rng = 99;
     for (int i = 0; i < 300; ++i)
     {
@@ -240,7 +240,7 @@ static void test_flat_projection_is_exact(void **state)
         }
     }
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static int same_candidates(const ng_surface *s, const double p[3], double radius)
@@ -256,16 +256,16 @@ static void test_bvh_equals_brute_force(void **state)
     (void)state;
     /* 100000 random queries in and around a sphere of 5120 patches, radii
      * from 1e-3 to 0.5 R: identical candidate sets; projections agree */
-    test_mesh m = test_mesh_sphere(4, 1.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_shape m = ng_shape_sphere(4, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
     unsigned long long rng = 2024;
     int mismatches = 0;
     size_t total = 0;
     for (int i = 0; i < 100000; ++i)
     {
-        double p[3] = {test_random(&rng, -1.3, 1.3), test_random(&rng, -1.3, 1.3),
-                       test_random(&rng, -1.3, 1.3)};
-        double radius = exp(test_random(&rng, log(1e-3), log(0.5)));
+        double p[3] = {ng_shape_random(&rng, -1.3, 1.3), ng_shape_random(&rng, -1.3, 1.3),
+                       ng_shape_random(&rng, -1.3, 1.3)};
+        double radius = exp(ng_shape_random(&rng, log(1e-3), log(0.5)));
         mismatches += !same_candidates(s, p, radius);
         total += ng_query_patches(s, p, radius, NG_SEARCH_BVH, NULL, 0);
     }
@@ -290,14 +290,14 @@ static void test_bvh_equals_brute_force(void **state)
     REPORT("BVH vs brute force projection: worst gap difference %.2e", worst);
     assert_true(worst < 1e-14);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_radius_and_warm_start(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(3, 1.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_shape m = ng_shape_sphere(3, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
     double far[3] = {3, 0, 0};
     ng_projection pr;
     /* nothing within 1: not found, finite, no patch tested */
@@ -322,7 +322,7 @@ static void test_radius_and_warm_start(void **state)
     assert_true(isfinite(pr.gap) && isfinite(pr.point[0]));
     assert_int_equal(ng_project_point(s, p, -1.0, -1, NULL, &pr), NG_ERR_INVALID);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 int run_project_tests(void)

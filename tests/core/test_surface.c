@@ -158,8 +158,8 @@ static void test_box_creases(void **state)
     (void)state;
     /* a closed cube: 12 cube edges of 3 mesh edges each are creases at 60 deg,
      * no boundary; with feature angle 180 nothing is a crease */
-    test_mesh m = test_mesh_box(3, 1, 2, 3);
-    ng_surface_input in = test_mesh_input(&m);
+    ng_shape m = ng_shape_box(3, 1, 2, 3);
+    ng_surface_input in = ng_shape_input(&m);
     ng_surface *s = NULL;
     ng_surface_info info;
     assert_int_equal(ng_surface_build(&in, NULL, &s, &info), NG_OK);
@@ -171,14 +171,14 @@ static void test_box_creases(void **state)
     assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
     assert_int_equal(info.n_crease_edges, 0);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 static void test_input_is_copied(void **state)
 {
     (void)state;
-    test_mesh m = test_mesh_sphere(1, 1.0);
-    ng_surface *s = test_mesh_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_shape m = ng_shape_sphere(1, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
     double before[3], after[3];
     ng_patch_point(s, 3, 0.5, 0.25, before);
     for (size_t i = 0; i < 3*m.n_points; ++i)
@@ -189,7 +189,7 @@ static void test_input_is_copied(void **state)
     assert_memory_equal(before, after, sizeof before);
     assert_true(ng_surface_bytes(s) > 100*m.n_triangles);
     ng_surface_destroy(s);
-    test_mesh_free(&m);
+    ng_shape_free(&m);
 }
 
 int run_surface_tests(void)

@@ -13,7 +13,13 @@
 
 #include <cmocka.h>
 
-#include "meshes.h"
+#include "nagata/nagata.h"
+#include "nagata/shapes.h"
+
+/* Build a shape with the given model and weighting, defaults otherwise; a
+ * failed build fails the test. */
+ng_surface *test_build(const ng_shape *m, ng_surface_model model,
+                       ng_normal_weighting normals);
 
 int run_surface_tests(void);
 int run_patch_tests(void);

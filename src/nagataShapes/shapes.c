@@ -1,20 +1,16 @@
 /*
- * meshes.c - analytical test surfaces (see meshes.h).
+ * shapes.c - analytical surfaces for tests, benchmarks and tutorials (see
+ * nagata/shapes.h).
  */
 #include <math.h>
-#include <stdarg.h>
-#include <stddef.h>
-#include <setjmp.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <cmocka.h>
-
-#include "meshes.h"
+#include "nagata/shapes.h"
 
 #define PI 3.14159265358979323846
 
-void test_mesh_free(test_mesh *m)
+void ng_shape_free(ng_shape *m)
 {
     free(m->points);
     free(m->triangles);
@@ -22,6 +18,7 @@ void test_mesh_free(test_mesh *m)
     memset(m, 0, sizeof *m);
 }
 
+/* The shapes are for tests and tools: running out of memory ends them. */
 static void *xmalloc(size_t n)
 {
     void *p = malloc(n ? n : 1);
@@ -41,7 +38,7 @@ typedef struct edge_map
     ng_index *value;
 } edge_map;
 
-static ng_index midpoint(edge_map *map, test_mesh *m, size_t *np, ng_index a,
+static ng_index midpoint(edge_map *map, ng_shape *m, size_t *np, ng_index a,
                          ng_index b, double radius)
 {
     long long lo = a < b ? a : b, hi = a < b ? b : a;
@@ -72,7 +69,7 @@ static ng_index midpoint(edge_map *map, test_mesh *m, size_t *np, ng_index a,
     return (ng_index)(*np)++;
 }
 
-test_mesh test_mesh_sphere(int level, double radius)
+ng_shape ng_shape_sphere(int level, double radius)
 {
     const double g = (1 + sqrt(5.0))/2;
     const double ico_p[12][3] = {
@@ -91,7 +88,7 @@ test_mesh test_mesh_sphere(int level, double radius)
         np += 3*nt/2;
         nt *= 4;
     }
-    test_mesh m;
+    ng_shape m;
     m.points = xmalloc(3*np*sizeof(double));
     m.triangles = xmalloc(3*nt*sizeof(ng_index));
     m.normals = xmalloc(3*np*sizeof(double));
@@ -146,12 +143,12 @@ test_mesh test_mesh_sphere(int level, double radius)
     return m;
 }
 
-test_mesh test_mesh_cylinder(int n_theta, int n_z, double radius, double theta0,
+ng_shape ng_shape_cylinder(int n_theta, int n_z, double radius, double theta0,
                              double span, double dz, int inward)
 {
     int closed = fabs(span - 2*PI) < 1e-12;
     int n_cols = closed ? n_theta : n_theta + 1;
-    test_mesh m;
+    ng_shape m;
     m.n_points = (size_t)n_cols*(n_z + 1);
     m.n_triangles = 2*(size_t)n_theta*n_z;
     m.points = xmalloc(3*m.n_points*sizeof(double));
@@ -195,13 +192,13 @@ test_mesh test_mesh_cylinder(int n_theta, int n_z, double radius, double theta0,
     return m;
 }
 
-test_mesh test_mesh_box(int n, double a, double b, double c)
+ng_shape ng_shape_box(int n, double a, double b, double c)
 {
     /* six faces, points duplicated per face and then merged by position */
     size_t per_face = (size_t)(n + 1)*(n + 1);
     size_t np_raw = 6*per_face, nt = 12*(size_t)n*n;
     double *raw = xmalloc(3*np_raw*sizeof(double));
-    test_mesh m;
+    ng_shape m;
     m.triangles = xmalloc(3*nt*sizeof(ng_index));
     m.normals = NULL;
     const double ext[3] = {a, b, c};
@@ -269,7 +266,7 @@ test_mesh test_mesh_box(int n, double a, double b, double c)
     return m;
 }
 
-ng_surface_input test_mesh_input(const test_mesh *m)
+ng_surface_input ng_shape_input(const ng_shape *m)
 {
     ng_surface_input in;
     in.n_points = m->n_points;
@@ -280,24 +277,7 @@ ng_surface_input test_mesh_input(const test_mesh *m)
     return in;
 }
 
-ng_surface *test_mesh_build(const test_mesh *m, ng_surface_model model,
-                            ng_normal_weighting normals)
-{
-    ng_surface_config cfg = ng_surface_config_default();
-    cfg.model = model;
-    cfg.normals = normals;
-    ng_surface_input in = test_mesh_input(m);
-    ng_surface *s = NULL;
-    ng_surface_info info;
-    ng_status st = ng_surface_build(&in, &cfg, &s, &info);
-    if (st != NG_OK)
-    {
-        fail_msg("surface build failed: %s (item %ld)", ng_strerror(st), info.bad_item);
-    }
-    return s;
-}
-
-double test_random(unsigned long long *state, double a, double b)
+double ng_shape_random(unsigned long long *state, double a, double b)
 {
     /* splitmix64 */
     unsigned long long z = (*state += 0x9E3779B97F4A7C15ULL);
