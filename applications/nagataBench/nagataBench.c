@@ -9,9 +9,11 @@
  * to at most -max (default 1.5e6) triangles (1280, 5120, ... 1310720), angle
  * normals.  Query points: uniform on the sphere, at a random distance up to
  * one mean edge length h from it (inside and out), search radius 2h, cold
- * (no warm start).  Per size it prints the build time of each model, queries
- * per second for flat and Nagata through the hierarchy (Q queries, default
- * 200000) and through brute force (as many as fit in S seconds, default 1),
+ * (no warm start); and, as a contact patch queries, along a spiral with each
+ * query warm-started from the previous one's patch ("warm").  Per size it
+ * prints the build time of each model, queries per second for flat and
+ * Nagata through the hierarchy (Q queries, default 200000) and through brute
+ * force (as many as fit in S seconds, default 1),
  * the Newton iterations (mean, max), the patches projected on per query and
  * the bytes per triangle.  Each row is also printed as a CSV line starting
  * with "csv," (and written to FILE with -csv).
@@ -53,10 +55,23 @@ static void sample(unsigned long long *rng, double h, double p[3])
     p[2] = r*z;
 }
 
+/* Points along a spiral over the sphere, sqrt(count) turns: consecutive
+ * points are neighbours, as the faces of a contact patch are. */
+static void spiral(long k, long count, unsigned long long *rng, double h, double p[3])
+{
+    double turns = sqrt((double)count);
+    double z = -1 + 2*(k + 0.5)/count, phi = 6.283185307179586*turns*(k + 0.5)/count;
+    double r = 1 + ng_shape_random(rng, -h, h), s = sqrt(1 - z*z);
+    p[0] = r*s*cos(phi);
+    p[1] = r*s*sin(phi);
+    p[2] = r*z;
+}
+
 /* Run queries until max_queries are done or, for the brute force, until
- * max_seconds have passed. */
+ * max_seconds have passed.  coherent: spiral order, each query warm-started
+ * from the previous answer's patch; otherwise uniform random, cold. */
 static query_stats run_queries(const ng_surface *s, ng_search_method method,
-                               long max_queries, double max_seconds)
+                               long max_queries, double max_seconds, int coherent)
 {
     query_stats st;
     memset(&st, 0, sizeof st);
@@ -66,12 +81,21 @@ static query_stats run_queries(const ng_surface *s, ng_search_method method,
     unsigned long long rng = 42;
     long iterations = 0, tested = 0;
     double t0 = now(), elapsed = 0;
+    ng_index warm = -1;
     while (st.queries < max_queries)
     {
         double p[3];
-        sample(&rng, h, p);
+        if (coherent)
+        {
+            spiral(st.queries, max_queries, &rng, h, p);
+        }
+        else
+        {
+            sample(&rng, h, p);
+        }
         ng_projection pr;
-        ng_status status = ng_project_point(s, p, 2*h, -1, &cfg, &pr);
+        ng_status status = ng_project_point(s, p, 2*h, warm, &cfg, &pr);
+        warm = coherent ? pr.patch : -1;
         st.failed += status != NG_OK;
         iterations += pr.iterations;
         tested += pr.patches_tested;
@@ -141,14 +165,15 @@ int main(int argc, char **argv)
         return 1;
     }
     const char *header = "triangles,build_flat_s,build_nagata_s,bytes_per_triangle,"
-                         "qps_flat_bvh,qps_nagata_bvh,qps_flat_brute,qps_nagata_brute,"
+                         "qps_flat_bvh,qps_nagata_bvh,qps_nagata_bvh_coherent,"
+                         "qps_flat_brute,qps_nagata_brute,"
                          "newton_mean,newton_max,patches_per_query,failed";
     if (csv) fprintf(csv, "%s\n", header);
 
     printf("nagataBench: spheres, queries within one edge length h, search radius 2h\n");
-    printf("%9s %8s %8s %7s %11s %11s %10s %10s %7s %4s %6s\n", "triangles",
-           "build-fl", "build-ng", "B/tri", "flat BVH/s", "ngt BVH/s", "flat bf/s",
-           "ngt bf/s", "Newton", "max", "tested");
+    printf("%9s %8s %8s %6s %10s %10s %10s %9s %9s %6s %4s %6s\n", "triangles",
+           "build-fl", "build-ng", "B/tri", "flat BVH/s", "ngt BVH/s", "ngt warm/s",
+           "flat bf/s", "ngt bf/s", "Newton", "max", "tested");
     for (int level = 1; level <= 8; ++level)
     {
         double n = 20*pow(4, level);
@@ -159,18 +184,19 @@ int main(int argc, char **argv)
         ng_surface *flat = build(&m, NG_MODEL_FLAT, &t_flat);
         ng_surface *nagata = build(&m, NG_MODEL_NAGATA, &t_nagata);
         double bytes = (double)ng_surface_bytes(nagata)/m.n_triangles;
-        query_stats fb = run_queries(flat, NG_SEARCH_BVH, queries, 1e30);
-        query_stats nb = run_queries(nagata, NG_SEARCH_BVH, queries, 1e30);
-        query_stats fr = run_queries(flat, NG_SEARCH_BRUTE_FORCE, queries, seconds);
-        query_stats nr = run_queries(nagata, NG_SEARCH_BRUTE_FORCE, queries, seconds);
-        printf("%9zu %7.3fs %7.3fs %7.0f %11.0f %11.0f %10.1f %10.1f %7.2f %4d %6.2f\n",
-               m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, fr.qps, nr.qps,
-               nb.mean_iterations, nb.max_iterations, nb.mean_tested);
+        query_stats fb = run_queries(flat, NG_SEARCH_BVH, queries, 1e30, 0);
+        query_stats nb = run_queries(nagata, NG_SEARCH_BVH, queries, 1e30, 0);
+        query_stats nw = run_queries(nagata, NG_SEARCH_BVH, queries, 1e30, 1);
+        query_stats fr = run_queries(flat, NG_SEARCH_BRUTE_FORCE, queries, seconds, 0);
+        query_stats nr = run_queries(nagata, NG_SEARCH_BRUTE_FORCE, queries, seconds, 0);
+        printf("%9zu %7.3fs %7.3fs %6.0f %10.0f %10.0f %10.0f %9.1f %9.1f %6.2f %4d %6.2f\n",
+               m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, nw.qps, fr.qps,
+               nr.qps, nb.mean_iterations, nb.max_iterations, nb.mean_tested);
         char row[512];
-        snprintf(row, sizeof row, "%zu,%.6f,%.6f,%.1f,%.1f,%.1f,%.2f,%.2f,%.3f,%d,%.3f,%ld",
-                 m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, fr.qps, nr.qps,
+        snprintf(row, sizeof row, "%zu,%.6f,%.6f,%.1f,%.1f,%.1f,%.1f,%.2f,%.2f,%.3f,%d,%.3f,%ld",
+                 m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, nw.qps, fr.qps, nr.qps,
                  nb.mean_iterations, nb.max_iterations, nb.mean_tested,
-                 fb.failed + nb.failed + fr.failed + nr.failed);
+                 fb.failed + nb.failed + nw.failed + fr.failed + nr.failed);
         printf("csv,%s\n", row);
         if (csv) fprintf(csv, "%s\n", row);
         fflush(stdout);
