@@ -12,5 +12,6 @@ int main(void)
     failed += run_convergence_tests();
     failed += run_project_tests();
     failed += run_hardcase_tests();
+    failed += run_contact_tests();
     return failed;
 }

@@ -5,6 +5,7 @@
  *   surface.h  building a smoothed surface from points and triangles
  *   patch.h    Nagata edge coefficients, patch evaluation, boxes
  *   project.h  candidate search and closest-point projection
+ *   contact.h  penalty normal contact and Coulomb friction at a point
  */
 #ifndef NAGATA_NAGATA_H
 #define NAGATA_NAGATA_H
@@ -13,5 +14,6 @@
 #include "nagata/surface.h"
 #include "nagata/patch.h"
 #include "nagata/project.h"
+#include "nagata/contact.h"
 
 #endif

@@ -1,0 +1,76 @@
+/*
+ * contact.c - penalty normal contact and Coulomb friction (return mapping).
+ */
+#include <string.h>
+
+#include "internal.h"
+#include "nagata/contact.h"
+
+static int finite3(const double v[3])
+{
+    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+/*
+ * Friction as elastoplasticity of the interface (Wriggers, Computational
+ * Contact Mechanics, sec. 5.2): the stick part is an elastic spring k_t on
+ * the slip increment, the slip part the Coulomb limit mu p; the return
+ * mapping is the radial projection onto the cone.  The history traction
+ * lives in the old tangent plane: its tangential part in the new plane is
+ * rescaled to the old magnitude (a rotation for small changes of m).
+ */
+ng_status ng_contact_evaluate(const ng_contact_law *law, double gap,
+                              const double m[3], const double position[3],
+                              const ng_contact_history *history,
+                              ng_contact_result *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!law || !(law->penalty > 0) || !(law->friction >= 0)
+     || !isfinite(law->penalty) || !isfinite(law->friction)
+     || (law->friction > 0 && !(law->tangential_penalty > 0))
+     || !isfinite(gap) || !m || !finite3(m) || !position || !finite3(position)
+     || (history && (!finite3(history->traction_t) || !finite3(history->position))))
+    {
+        return NG_ERR_INVALID;
+    }
+    if (!(gap < 0))
+    {
+        return NG_OK;
+    }
+    out->active = 1;
+    out->pressure = -law->penalty*gap;
+    for (int i = 0; i < 3; ++i)
+    {
+        out->traction[i] = out->pressure*m[i];
+    }
+    if (law->friction == 0)
+    {
+        return NG_OK;
+    }
+
+    double trial[3] = {0, 0, 0};
+    if (history)
+    {
+        double old[3], slip[3];
+        memcpy(old, history->traction_t, sizeof old);
+        double old_mag = ng_norm(old);
+        ng_axpy(old, -ng_dot(old, m), m, old);
+        double new_mag = ng_norm(old);
+        if (new_mag > 0)
+        {
+            ng_scale(old, old_mag/new_mag);
+        }
+        ng_sub(position, history->position, slip);
+        ng_axpy(slip, -ng_dot(slip, m), m, slip);
+        ng_axpy(old, -law->tangential_penalty, slip, trial);
+    }
+    double limit = law->friction*out->pressure, mag = ng_norm(trial);
+    if (mag > limit)
+    {
+        ng_scale(trial, limit/mag);
+        out->slipping = 1;
+    }
+    memcpy(out->traction_t, trial, sizeof trial);
+    ng_axpy(out->traction, 1, trial, out->traction);
+    return NG_OK;
+}

@@ -1,0 +1,111 @@
+/*
+ * test_contact.c - the contact law: penalty pressure, no tangential work
+ * without friction, stick below the Coulomb limit, slip on it, history
+ * carried onto a new tangent plane, a moving tool dragging.
+ */
+#include "tests.h"
+
+static const double up[3] = {0, 0, 1};
+
+static void test_penalty_pressure(void **state)
+{
+    (void)state;
+    ng_contact_law law = {1e3, 1e3, 0};
+    double x[3] = {0, 0, 0};
+    ng_contact_result r;
+    assert_int_equal(ng_contact_evaluate(&law, -2e-3, up, x, NULL, &r), NG_OK);
+    assert_true(r.active && !r.slipping);
+    assert_true(fabs(r.pressure - 2.0) < 1e-15);
+    assert_true(r.traction[2] == r.pressure && r.traction[0] == 0 && r.traction[1] == 0);
+    assert_int_equal(ng_contact_evaluate(&law, 1e-3, up, x, NULL, &r), NG_OK);
+    assert_true(!r.active && r.pressure == 0 && r.traction[2] == 0);
+    assert_int_equal(ng_contact_evaluate(&law, 0.0, up, x, NULL, &r), NG_OK);
+    assert_false(r.active);
+}
+
+static void test_frictionless_has_no_tangential_part(void **state)
+{
+    (void)state;
+    ng_contact_law law = {1e3, 0, 0}; /* k_t unused without friction */
+    ng_contact_history h = {{5, 0, 0}, {-1, 0, 0}};
+    double x[3] = {1, 0, 0};
+    ng_contact_result r;
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, x, &h, &r), NG_OK);
+    assert_true(r.traction_t[0] == 0 && r.traction_t[1] == 0 && r.traction_t[2] == 0);
+}
+
+static void test_stick_and_slip(void **state)
+{
+    (void)state;
+    /* p = 1, mu = 0.5: limit 0.5; k_t = 100 */
+    ng_contact_law law = {1e3, 100, 0.5};
+    ng_contact_history h = {{0, 0, 0}, {0, 0, 0}};
+    ng_contact_result r;
+    double small[3] = {-1e-3, 0, 0}; /* slip 1e-3: trial 0.1 < 0.5: stick */
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, small, &h, &r), NG_OK);
+    assert_false(r.slipping);
+    assert_true(fabs(r.traction_t[0] - 0.1) < 1e-15);
+    double big[3] = {0, 0.02, 0};      /* trial -2 along y: slip at 0.5 */
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, big, &h, &r), NG_OK);
+    assert_true(r.slipping);
+    assert_true(fabs(r.traction_t[1] + 0.5) < 1e-15 && r.traction_t[0] == 0);
+    /* ratio tangential/normal = mu exactly when slipping */
+    assert_true(fabs(fabs(r.traction_t[1])/r.pressure - 0.5) < 1e-15);
+}
+
+static void test_history_on_new_plane(void **state)
+{
+    (void)state;
+    /* history traction 0.3 along x in the plane z = 0; the normal tilts by
+     * 10 degrees about y: the carried traction keeps magnitude 0.3 and lies
+     * in the new plane */
+    ng_contact_law law = {1e3, 100, 1.0};
+    ng_contact_history h = {{0.3, 0, 0}, {0, 0, 0}};
+    double a = 10*TEST_PI/180, m[3] = {sin(a), 0, cos(a)}, x[3] = {0, 0, 0};
+    ng_contact_result r;
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, m, x, &h, &r), NG_OK);
+    double tm = r.traction_t[0]*m[0] + r.traction_t[2]*m[2];
+    double mag = sqrt(r.traction_t[0]*r.traction_t[0] + r.traction_t[2]*r.traction_t[2]);
+    assert_true(fabs(tm) < 1e-15 && fabs(mag - 0.3) < 1e-15);
+}
+
+static void test_moving_tool_drags(void **state)
+{
+    (void)state;
+    /* the body point fixed in space, the tool moved by +0.01 along x: in the
+     * tool's frame the point moved by -0.01, so friction pulls it along +x */
+    ng_contact_law law = {1e3, 100, 0.2};
+    ng_contact_history h = {{0, 0, 0}, {0, 0, 0}};
+    double in_tool_frame[3] = {-0.01, 0, 0};
+    ng_contact_result r;
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, in_tool_frame, &h, &r), NG_OK);
+    assert_true(r.slipping && fabs(r.traction_t[0] - 0.2) < 1e-15);
+}
+
+static void test_invalid_law(void **state)
+{
+    (void)state;
+    double x[3] = {0, 0, 0};
+    ng_contact_result r;
+    ng_contact_law bad[3] = {{0, 1, 0}, {1, 1, -0.1}, {1, 0, 0.3}};
+    for (int i = 0; i < 3; ++i)
+    {
+        assert_int_equal(ng_contact_evaluate(&bad[i], -1, up, x, NULL, &r), NG_ERR_INVALID);
+        assert_true(r.pressure == 0);
+    }
+    ng_contact_law law = {1, 1, 0};
+    assert_int_equal(ng_contact_evaluate(&law, NAN, up, x, NULL, &r), NG_ERR_INVALID);
+}
+
+int run_contact_tests(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_penalty_pressure),
+        cmocka_unit_test(test_frictionless_has_no_tangential_part),
+        cmocka_unit_test(test_stick_and_slip),
+        cmocka_unit_test(test_history_on_new_plane),
+        cmocka_unit_test(test_moving_tool_drags),
+        cmocka_unit_test(test_invalid_law),
+    };
+    return cmocka_run_group_tests_name("contact", tests, NULL, NULL);
+}
