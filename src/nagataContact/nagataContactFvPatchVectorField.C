@@ -1,0 +1,692 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+\*---------------------------------------------------------------------------*/
+
+#include "nagataContactFvPatchVectorField.H"
+#include "addToRunTimeSelectionTable.H"
+#include "volFields.H"
+#include "pointFields.H"
+#include "volPointInterpolation.H"
+#include "IOdictionary.H"
+#include "Time.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// Keywords of the settings, in the order they are written back
+const char* const settingKeys[] =
+{
+    "surface", "surfaceModel", "pointNormals", "featureAngle", "flipNormals",
+    "penaltyScale", "penaltyFactor", "frictionCoeff", "contactScheme",
+    "relaxationFactor", "evaluateAt", "surfaceMotion", "searchRadius",
+    "releaseTolerance", "releaseIterations"
+};
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
+{
+    typedef nagataRigidSurface rs;
+
+    if (!dict.found("surface"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "keyword surface (a file in constant/triSurface) is missing"
+            << " for patch " << patch().name() << nl << exit(FatalIOError);
+    }
+    rs::readConfig(dict);   // checks the surface keywords now, not at first use
+
+    const scalar great = GREAT;
+    penaltyScale_ = rs::readScalar(dict, "penaltyScale", 10, 0, great, true);
+    penaltyFactor_ = dict.found("penaltyFactor")
+      ? rs::readScalar(dict, "penaltyFactor", 1, 0, great, true)
+      : -1;
+    frictionCoeff_ = rs::readScalar(dict, "frictionCoeff", 0, 0, great);
+    implicit_ =
+        rs::readChoice(dict, "contactScheme", wordList({"implicit", "explicit"}), 0)
+     == 0;
+    relaxationFactor_ = rs::readScalar(dict, "relaxationFactor", 0.5, 0, 1, true);
+    atPoints_ =
+        rs::readChoice(dict, "evaluateAt", wordList({"faces", "points"}), 0) == 1;
+    searchRadius_ = dict.found("searchRadius")
+      ? rs::readScalar(dict, "searchRadius", 1, 0, great, true)
+      : -1;
+    releaseTolerance_ = rs::readScalar(dict, "releaseTolerance", 1e-3, 0, great);
+    releaseIterations_ =
+        label(rs::readScalar(dict, "releaseIterations", 10, 1, 1e6));
+
+    settings_.clear();
+    for (const char* key : settingKeys)
+    {
+        const entry* e = dict.findEntry(key, keyType::LITERAL);
+        if (e)
+        {
+            settings_.add(e->clone(settings_).ptr());
+        }
+    }
+
+    if (dict.found("surfaceMotion"))
+    {
+        motion_ = solidBodyMotionFunction::New
+        (
+            dict.subDict("surfaceMotion"),
+            db().time()
+        );
+    }
+}
+
+
+const Foam::nagataRigidSurface&
+Foam::nagataContactFvPatchVectorField::surface() const
+{
+    return nagataRigidSurface::New(db().time(), settings_);
+}
+
+
+void Foam::nagataContactFvPatchVectorField::project
+(
+    scalarField& gap,
+    vectorField& normal,
+    vectorField& position,
+    const scalar radius
+)
+{
+    const ng_surface* surf = surface().surface();
+    const septernion motion =
+        motion_.valid() ? motion_->transformation() : septernion::I;
+
+    // Evaluation points: deformed face centres, or deformed patch points
+    pointField x;
+    if (atPoints_)
+    {
+        const volVectorField& D =
+            db().lookupObject<volVectorField>(internalField().name());
+        tmp<pointVectorField> tpointD =
+            volPointInterpolation::New(D.mesh()).interpolate(D);
+        x = patch().patch().localPoints()
+          + tpointD().boundaryField()[patch().index()].patchInternalField();
+    }
+    else
+    {
+        x = patch().Cf() + *this;
+    }
+
+    if (warmPatch_.size() != x.size())
+    {
+        warmPatch_.setSize(x.size(), -1);
+    }
+
+    scalarField g(x.size(), radius);
+    vectorField m(x.size(), Zero);
+    pointField inTool(x.size());
+    summary_.projected = 0;
+    summary_.newtonSum = 0;
+    summary_.newtonMax = 0;
+    summary_.failed = 0;
+    forAll(x, i)
+    {
+        inTool[i] = motion.invTransformPoint(x[i]);
+        const double p[3] = {inTool[i].x(), inTool[i].y(), inTool[i].z()};
+        ng_projection pr;
+        const ng_status st =
+            ng_project_point(surf, p, radius, warmPatch_[i], nullptr, &pr);
+        if (st == NG_NOT_FOUND)
+        {
+            continue;
+        }
+        ++summary_.projected;
+        summary_.newtonSum += pr.iterations;
+        summary_.newtonMax = max(summary_.newtonMax, label(pr.iterations));
+        if (st != NG_OK)
+        {
+            ++summary_.failed;
+            if (st != NG_ERR_MAXITER)
+            {
+                continue;
+            }
+        }
+        warmPatch_[i] = pr.patch;
+        g[i] = pr.gap;
+        m[i] = motion.r().transform
+        (
+            vector(pr.normal[0], pr.normal[1], pr.normal[2])
+        );
+    }
+
+    if (!atPoints_)
+    {
+        gap = g;
+        normal = m;
+        position = inTool;
+        return;
+    }
+
+    // Points to faces by inverse distance (the paper)
+    const faceList& faces = patch().patch().localFaces();
+    const vectorField deformedCf(patch().Cf() + *this);
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        scalar wsum = 0, gsum = 0;
+        vector msum(Zero);
+        forAll(f, k)
+        {
+            const scalar w = 1/max(mag(x[f[k]] - deformedCf[facei]), VSMALL);
+            wsum += w;
+            gsum += w*g[f[k]];
+            msum += w*m[f[k]];
+        }
+        gap[facei] = gsum/wsum;
+        normal[facei] = msum/max(mag(msum), VSMALL);
+        position[facei] = motion.invTransformPoint(deformedCf[facei]);
+    }
+}
+
+
+void Foam::nagataContactFvPatchVectorField::beginTimeStep()
+{
+    if (timeIndex_ >= 0)
+    {
+        summary s = summary_;
+        reduce(s.normalForce, sumOp<vector>());
+        reduce(s.tangentialForce, sumOp<vector>());
+        reduce(s.area, sumOp<scalar>());
+        reduce(s.maxPenetration, maxOp<scalar>());
+        reduce(s.activePoints, sumOp<label>());
+        reduce(s.points, sumOp<label>());
+        reduce(s.newtonSum, sumOp<label>());
+        reduce(s.newtonMax, maxOp<label>());
+        reduce(s.projected, sumOp<label>());
+        reduce(s.failed, sumOp<label>());
+        Info<< "nagataContact " << patch().name() << ": active "
+            << s.activePoints << "/" << s.points
+            << ", max penetration " << s.maxPenetration
+            << ", Fn " << mag(s.normalForce) << ", Ft " << mag(s.tangentialForce)
+            << ", Newton mean "
+            << (s.projected ? scalar(s.newtonSum)/s.projected : 0)
+            << " max " << s.newtonMax << ", failed " << s.failed << endl;
+    }
+    tractionTOld_ = tractionT_;
+    positionOld_ = position_;
+    activeOld_ = active_;
+    timeIndex_ = db().time().timeIndex();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    directionMixedFvPatchVectorField(p, iF),
+    penaltyScale_(10),
+    penaltyFactor_(-1),
+    frictionCoeff_(0),
+    implicit_(true),
+    relaxationFactor_(0.5),
+    atPoints_(false),
+    searchRadius_(-1),
+    releaseTolerance_(1e-3),
+    releaseIterations_(10),
+    traction_(p.size(), Zero),
+    tractionT_(p.size(), Zero),
+    position_(p.size(), Zero),
+    active_(p.size(), 0),
+    tractionTOld_(p.size(), Zero),
+    positionOld_(p.size(), Zero),
+    activeOld_(p.size(), 0),
+    gap_(p.size(), GREAT),
+    openCount_(p.size(), 0),
+    timeIndex_(-1),
+    warned_(false)
+{
+    refValue() = Zero;
+    refGrad() = Zero;
+    valueFraction() = Zero;
+}
+
+
+Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const dictionary& dict
+)
+:
+    nagataContactFvPatchVectorField(p, iF)
+{
+    readSettings(dict);
+    const label n = p.size();
+    if (dict.found("contactTraction"))
+    {
+        traction_ = vectorField("contactTraction", dict, n);
+        tractionT_ = vectorField("contactTangentialTraction", dict, n);
+        position_ = vectorField("contactPosition", dict, n);
+        active_ = scalarField("contactActive", dict, n);
+    }
+    if (dict.found("value"))
+    {
+        fvPatchVectorField::operator=(vectorField("value", dict, n));
+    }
+    else
+    {
+        fvPatchVectorField::operator=(patchInternalField());
+    }
+    refValue() = *this;
+}
+
+
+Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
+(
+    const nagataContactFvPatchVectorField& ptf,
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const fvPatchFieldMapper& mapper
+)
+:
+    directionMixedFvPatchVectorField(ptf, p, iF, mapper),
+    settings_(ptf.settings_),
+    penaltyScale_(ptf.penaltyScale_),
+    penaltyFactor_(ptf.penaltyFactor_),
+    frictionCoeff_(ptf.frictionCoeff_),
+    implicit_(ptf.implicit_),
+    relaxationFactor_(ptf.relaxationFactor_),
+    atPoints_(ptf.atPoints_),
+    searchRadius_(ptf.searchRadius_),
+    releaseTolerance_(ptf.releaseTolerance_),
+    releaseIterations_(ptf.releaseIterations_),
+    motion_(ptf.motion_.valid() ? ptf.motion_->clone() : nullptr),
+    traction_(ptf.traction_, mapper),
+    tractionT_(ptf.tractionT_, mapper),
+    position_(ptf.position_, mapper),
+    active_(ptf.active_, mapper),
+    tractionTOld_(ptf.tractionTOld_, mapper),
+    positionOld_(ptf.positionOld_, mapper),
+    activeOld_(ptf.activeOld_, mapper),
+    gap_(ptf.gap_, mapper),
+    openCount_(p.size(), 0),
+    timeIndex_(ptf.timeIndex_),
+    warned_(ptf.warned_)
+{}
+
+
+Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
+(
+    const nagataContactFvPatchVectorField& ptf
+)
+:
+    directionMixedFvPatchVectorField(ptf),
+    settings_(ptf.settings_),
+    penaltyScale_(ptf.penaltyScale_),
+    penaltyFactor_(ptf.penaltyFactor_),
+    frictionCoeff_(ptf.frictionCoeff_),
+    implicit_(ptf.implicit_),
+    relaxationFactor_(ptf.relaxationFactor_),
+    atPoints_(ptf.atPoints_),
+    searchRadius_(ptf.searchRadius_),
+    releaseTolerance_(ptf.releaseTolerance_),
+    releaseIterations_(ptf.releaseIterations_),
+    motion_(ptf.motion_.valid() ? ptf.motion_->clone() : nullptr),
+    traction_(ptf.traction_),
+    tractionT_(ptf.tractionT_),
+    position_(ptf.position_),
+    active_(ptf.active_),
+    tractionTOld_(ptf.tractionTOld_),
+    positionOld_(ptf.positionOld_),
+    activeOld_(ptf.activeOld_),
+    gap_(ptf.gap_),
+    openCount_(ptf.openCount_),
+    warmPatch_(ptf.warmPatch_),
+    timeIndex_(ptf.timeIndex_),
+    summary_(ptf.summary_),
+    warned_(ptf.warned_)
+{}
+
+
+Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
+(
+    const nagataContactFvPatchVectorField& ptf,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    directionMixedFvPatchVectorField(ptf, iF),
+    settings_(ptf.settings_),
+    penaltyScale_(ptf.penaltyScale_),
+    penaltyFactor_(ptf.penaltyFactor_),
+    frictionCoeff_(ptf.frictionCoeff_),
+    implicit_(ptf.implicit_),
+    relaxationFactor_(ptf.relaxationFactor_),
+    atPoints_(ptf.atPoints_),
+    searchRadius_(ptf.searchRadius_),
+    releaseTolerance_(ptf.releaseTolerance_),
+    releaseIterations_(ptf.releaseIterations_),
+    motion_(ptf.motion_.valid() ? ptf.motion_->clone() : nullptr),
+    traction_(ptf.traction_),
+    tractionT_(ptf.tractionT_),
+    position_(ptf.position_),
+    active_(ptf.active_),
+    tractionTOld_(ptf.tractionTOld_),
+    positionOld_(ptf.positionOld_),
+    activeOld_(ptf.activeOld_),
+    gap_(ptf.gap_),
+    openCount_(ptf.openCount_),
+    warmPatch_(ptf.warmPatch_),
+    timeIndex_(ptf.timeIndex_),
+    summary_(ptf.summary_),
+    warned_(ptf.warned_)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::nagataContactFvPatchVectorField::autoMap(const fvPatchFieldMapper& m)
+{
+    directionMixedFvPatchVectorField::autoMap(m);
+    traction_.autoMap(m);
+    tractionT_.autoMap(m);
+    position_.autoMap(m);
+    active_.autoMap(m);
+    tractionTOld_.autoMap(m);
+    positionOld_.autoMap(m);
+    activeOld_.autoMap(m);
+    gap_.autoMap(m);
+    openCount_.setSize(size(), 0);
+    warmPatch_.clear();
+}
+
+
+void Foam::nagataContactFvPatchVectorField::rmap
+(
+    const fvPatchVectorField& ptf,
+    const labelList& addr
+)
+{
+    directionMixedFvPatchVectorField::rmap(ptf, addr);
+    const nagataContactFvPatchVectorField& t =
+        refCast<const nagataContactFvPatchVectorField>(ptf);
+    traction_.rmap(t.traction_, addr);
+    tractionT_.rmap(t.tractionT_, addr);
+    position_.rmap(t.position_, addr);
+    active_.rmap(t.active_, addr);
+    tractionTOld_.rmap(t.tractionTOld_, addr);
+    positionOld_.rmap(t.positionOld_, addr);
+    activeOld_.rmap(t.activeOld_, addr);
+    gap_.rmap(t.gap_, addr);
+    openCount_.setSize(size(), 0);
+    warmPatch_.clear();
+}
+
+
+void Foam::nagataContactFvPatchVectorField::updateCoeffs()
+{
+    if (updated())
+    {
+        return;
+    }
+    if (db().time().timeIndex() != timeIndex_)
+    {
+        beginTimeStep();
+    }
+
+    // Material, as tractionDisplacement reads it
+    if
+    (
+        !db().foundObject<IOdictionary>("mechanicalProperties")
+     || !db().foundObject<volSymmTensorField>("sigmaD")
+     || !db().foundObject<volScalarField>("rho")
+    )
+    {
+        FatalErrorInFunction
+            << "nagataContact on patch " << patch().name() << " of field "
+            << internalField().name() << " needs mechanicalProperties, rho, E,"
+            << " nu and sigmaD, which this solver does not provide: use"
+            << " solidDisplacementFoam or solidEquilibriumDisplacementFoam"
+            << exit(FatalError);
+    }
+    const dictionary& mechanicalProperties =
+        db().lookupObject<IOdictionary>("mechanicalProperties");
+    const fvPatchField<scalar>& rho =
+        patch().lookupPatchField<volScalarField, scalar>("rho");
+    const fvPatchField<scalar>& rhoE =
+        patch().lookupPatchField<volScalarField, scalar>("E");
+    const fvPatchField<scalar>& nu =
+        patch().lookupPatchField<volScalarField, scalar>("nu");
+    const scalarField E(rhoE/rho);
+    const scalarField mu(E/(2.0*(1.0 + nu)));
+    scalarField lambda(nu*E/((1.0 + nu)*(1.0 - 2.0*nu)));
+    if (mechanicalProperties.get<bool>("planeStress"))
+    {
+        lambda = nu*E/((1.0 + nu)*(1.0 - nu));
+    }
+    const scalarField twoMuLambda(2*mu + lambda);
+    const vectorField n(patch().nf());
+    const scalarField& deltaCoeffs = patch().deltaCoeffs();
+    const fvPatchField<symmTensor>& sigmaD =
+        patch().lookupPatchField<volSymmTensorField, symmTensor>("sigmaD");
+
+    // The explicit part of the traction, as tractionDisplacement
+    vectorField S((n & sigmaD) - twoMuLambda*fvPatchField<vector>::snGrad());
+    if (db().foundObject<IOdictionary>("thermalProperties"))
+    {
+        const dictionary& thermalProperties =
+            db().lookupObject<IOdictionary>("thermalProperties");
+        if (thermalProperties.getOrDefault<bool>("thermalStress", false))
+        {
+            const fvPatchField<scalar>& threeKalpha =
+                patch().lookupPatchField<volScalarField, scalar>("threeKalpha");
+            const fvPatchField<scalar>& T =
+                patch().lookupPatchField<volScalarField, scalar>("T");
+            S -= n*threeKalpha*T;
+        }
+    }
+
+    // Gaps
+    const vectorField D0(*this);
+    scalar radius = searchRadius_;
+    if (radius <= 0)
+    {
+        scalar faceSize = 0;
+        const pointField& pts = patch().patch().localPoints();
+        for (const face& f : patch().patch().localFaces())
+        {
+            faceSize = max(faceSize, boundBox(pts, f, false).mag());
+        }
+        radius = max(5*faceSize, 2*surface().lengthScale());
+    }
+    scalarField gap(size(), radius);
+    vectorField m(size(), Zero);
+    vectorField pos(position_);
+    project(gap, m, pos, radius);
+    gap_ = gap;
+
+    if (!warned_ && returnReduce(size(), sumOp<label>()) > 0)
+    {
+        warned_ = true;
+        label deep = 0;
+        forAll(gap, i)
+        {
+            deep += gap[i] < -2/deltaCoeffs[i];
+        }
+        if (returnReduce(deep, sumOp<label>()) > returnReduce(size(), sumOp<label>())/2)
+        {
+            WarningInFunction
+                << "most faces of patch " << patch().name()
+                << " start more than two cell sizes behind the surface "
+                << settings_.get<fileName>("surface")
+                << ": its normals probably face away from the body;"
+                << " set flipNormals true" << endl;
+        }
+    }
+
+    // Active set with hysteresis
+    forAll(gap, i)
+    {
+        if (gap[i] < 0)
+        {
+            active_[i] = 1;
+            openCount_[i] = 0;
+        }
+        else if (active_[i] > 0.5)
+        {
+            if (gap[i] > releaseTolerance_/deltaCoeffs[i])
+            {
+                if (++openCount_[i] >= releaseIterations_)
+                {
+                    active_[i] = 0;
+                    openCount_[i] = 0;
+                }
+            }
+            else
+            {
+                openCount_[i] = 0;
+            }
+        }
+    }
+
+    // Contact law per face, in the tool's frame for the friction history
+    const septernion motion =
+        motion_.valid() ? motion_->transformation() : septernion::I;
+    vectorField tN(size(), Zero), tT(size(), Zero);
+    summary_.normalForce = Zero;
+    summary_.tangentialForce = Zero;
+    summary_.area = 0;
+    summary_.maxPenetration = 0;
+    summary_.activePoints = 0;
+    summary_.points = size();
+    const scalarField& magSf = patch().magSf();
+    forAll(gap, i)
+    {
+        if (active_[i] < 0.5)
+        {
+            continue;
+        }
+        const scalar k =
+            penaltyFactor_ > 0
+          ? penaltyFactor_/rho[i]
+          : penaltyScale_*twoMuLambda[i]*deltaCoeffs[i];
+        const ng_contact_law law = {k, k, frictionCoeff_};
+        const vector mt = motion.r().invTransform(m[i]);
+        const double mm[3] = {mt.x(), mt.y(), mt.z()};
+        const double xp[3] = {pos[i].x(), pos[i].y(), pos[i].z()};
+        ng_contact_history hist;
+        const bool hasHistory = frictionCoeff_ > 0 && activeOld_[i] > 0.5;
+        if (hasHistory)
+        {
+            const vector told = motion.r().invTransform(tractionTOld_[i]/rho[i]);
+            for (direction c = 0; c < 3; ++c)
+            {
+                hist.traction_t[c] = told[c];
+                hist.position[c] = positionOld_[i][c];
+            }
+        }
+        ng_contact_result res;
+        ng_contact_evaluate
+        (
+            &law, gap[i], mm, xp, hasHistory ? &hist : nullptr, &res
+        );
+        tN[i] = res.pressure*m[i];
+        tT[i] = motion.r().transform
+        (
+            vector(res.traction_t[0], res.traction_t[1], res.traction_t[2])
+        );
+        ++summary_.activePoints;
+        summary_.area += magSf[i];
+        summary_.maxPenetration = max(summary_.maxPenetration, -gap[i]);
+    }
+    if (frictionCoeff_ == 0)
+    {
+        position_ = pos;
+    }
+    else
+    {
+        // relax the explicit tangential traction between outer iterations
+        tT = relaxationFactor_*tT + (1 - relaxationFactor_)*(tractionT_/rho);
+        position_ = pos;
+    }
+
+    // The boundary condition
+    if (implicit_)
+    {
+        forAll(gap, i)
+        {
+            if (active_[i] > 0.5)
+            {
+                const scalar k =
+                    penaltyFactor_ > 0
+                  ? penaltyFactor_/rho[i]
+                  : penaltyScale_*twoMuLambda[i]*deltaCoeffs[i];
+                const scalar f = k/(k + twoMuLambda[i]*deltaCoeffs[i]);
+                valueFraction()[i] = f*sqr(m[i]);
+                refValue()[i] = ((m[i] & D0[i]) - gap[i])*m[i];
+            }
+            else
+            {
+                valueFraction()[i] = Zero;
+                refValue()[i] = D0[i];
+            }
+        }
+        refGrad() = (tT - S)/twoMuLambda;
+        traction_ = rho*(tN + tT);
+    }
+    else
+    {
+        const vectorField t
+        (
+            relaxationFactor_*(tN + tT)
+          + (1 - relaxationFactor_)*(traction_/rho)
+        );
+        valueFraction() = Zero;
+        refValue() = D0;
+        refGrad() = (t - S)/twoMuLambda;
+        traction_ = rho*t;
+        tN = (t & m)*m;
+        tT = t - tN;
+    }
+    tractionT_ = rho*tT;
+
+    forAll(gap, i)
+    {
+        summary_.normalForce += rho[i]*tN[i]*magSf[i];
+        summary_.tangentialForce += rho[i]*tT[i]*magSf[i];
+    }
+
+    directionMixedFvPatchVectorField::updateCoeffs();
+}
+
+
+void Foam::nagataContactFvPatchVectorField::write(Ostream& os) const
+{
+    fvPatchVectorField::write(os);
+    for (const entry& e : settings_)
+    {
+        e.write(os);
+    }
+    traction_.writeEntry("contactTraction", os);
+    tractionT_.writeEntry("contactTangentialTraction", os);
+    position_.writeEntry("contactPosition", os);
+    active_.writeEntry("contactActive", os);
+    writeEntry("value", os);
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    makePatchTypeField
+    (
+        fvPatchVectorField,
+        nagataContactFvPatchVectorField
+    );
+}
+
+// ************************************************************************* //

@@ -1,0 +1,308 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+-------------------------------------------------------------------------------
+Class
+    Foam::nagataContactFvPatchVectorField
+
+Group
+    grpSolidDisplacementBoundaryConditions
+
+Description
+    Contact of the patch with a rigid tool whose surface is a triangulated
+    file, smoothed by Nagata patches (or flat), for the displacement D of
+    solidDisplacementFoam and solidEquilibriumDisplacementFoam.
+
+    On every outer iteration: the deformed patch points (face centres, or
+    patch points with evaluateAt points) are mapped into the tool's own frame
+    (inverse of surfaceMotion: the surface is never rebuilt), projected onto
+    the smoothed surface by the nagata core, and the contact law gives a
+    penalty pressure p = k max(0, -gap) and a Coulomb friction traction.
+
+    contactScheme implicit (default): an active face is a Robin condition in
+    the tool's normal direction m, through directionMixed:
+        valueFraction = f m m,  f = k/(k + (2mu+lambda) deltaCoeffs)
+        refValue      = D_b - gap m        (the displacement closing the gap)
+        refGrad       = (t_tangential - S)/(2mu+lambda)
+    with S = n.sigmaD - (2mu+lambda) snGrad(D) the explicit part, exactly as
+    tractionDisplacement sets it; inactive faces are traction free.
+    contactScheme explicit: the paper's relaxed traction, pure Neumann.
+
+    Active set: a face enters contact when its gap turns negative and leaves
+    only after its gap has exceeded releaseTolerance*h for releaseIterations
+    outer iterations in a row (h the cell size at the face): the hysteresis
+    keeps the active set from cycling at a contact edge.
+
+    The state of the last converged time step (tangential traction and the
+    body point in the tool's frame: the friction history) and the contact
+    traction are patch fields written with D, so a restart continues
+    exactly and decomposePar/reconstructPar carry them.
+
+    One log line per time step (for the step just converged, printed when
+    the next one starts): active faces/faces, max penetration, normal and
+    tangential force, Newton iterations mean/max, failed projections.
+
+Usage
+    \table
+        Property         | Description                              | Required | Default
+        surface          | file in constant/triSurface              | yes      |
+        surfaceModel     | nagata or flat                           | no       | nagata
+        pointNormals     | angle, equal or area                     | no       | angle
+        featureAngle     | [deg] creases are sharper, in [0,180]    | no       | 60
+        flipNormals      | gap positive on the side normals face unless true | no | false
+        penaltyScale     | k = penaltyScale (2mu+lambda)/h, > 0     | no       | 10
+        penaltyFactor    | absolute k [Pa/m], > 0; overrides penaltyScale | no | none
+        frictionCoeff    | Coulomb mu >= 0; 0: no tangential work   | no       | 0
+        contactScheme    | implicit or explicit                     | no       | implicit
+        relaxationFactor | traction under-relaxation, (0,1]         | no       | 0.5
+        evaluateAt       | faces or points (the paper)              | no       | faces
+        surfaceMotion    | solidBodyMotionFunction dictionary       | no       | none
+        searchRadius     | points farther from the tool are open    | no       | 5 face sizes
+        releaseTolerance | gap/h above which an active face may open | no      | 1e-3
+        releaseIterations| outer iterations it must stay open        | no      | 10
+        value            | initial D on the patch                   | no       | internal
+    \endtable
+
+    In system/controlDict: libs ("libnagataContact.so");
+
+    \verbatim
+    contactPatch
+    {
+        type             nagataContact;
+        surface          rigidTube.stl;
+        surfaceModel     nagata;
+        penaltyScale     10;
+        frictionCoeff    0;
+        value            uniform (0 0 0);
+    }
+    \endverbatim
+
+SourceFiles
+    nagataContactFvPatchVectorField.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef nagataContactFvPatchVectorField_H
+#define nagataContactFvPatchVectorField_H
+
+#include "fvPatchFields.H"
+#include "directionMixedFvPatchFields.H"
+#include "solidBodyMotionFunction.H"
+#include "nagataRigidSurface.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+               Class nagataContactFvPatchVectorField Declaration
+\*---------------------------------------------------------------------------*/
+
+class nagataContactFvPatchVectorField
+:
+    public directionMixedFvPatchVectorField
+{
+public:
+
+    //- What a contact patch reports (this processor's part; forces in N)
+    struct summary
+    {
+        vector normalForce = Zero;
+        vector tangentialForce = Zero;
+        scalar area = 0;
+        scalar maxPenetration = 0;
+        label activePoints = 0;
+        label points = 0;
+        label newtonSum = 0;
+        label newtonMax = 0;
+        label projected = 0;
+        label failed = 0;
+    };
+
+
+private:
+
+    // Settings
+
+        //- The keywords as given (written back, and the surface's key)
+        dictionary settings_;
+
+        scalar penaltyScale_;
+        scalar penaltyFactor_;          // < 0: not given
+        scalar frictionCoeff_;
+        bool implicit_;
+        scalar relaxationFactor_;
+        bool atPoints_;
+        scalar searchRadius_;           // < 0: automatic
+        scalar releaseTolerance_;
+        label releaseIterations_;
+
+        //- Motion of the tool, if any
+        autoPtr<solidBodyMotionFunction> motion_;
+
+
+    // State: patch fields, written and mapped
+
+        //- Contact traction on the body [Pa]
+        vectorField traction_;
+
+        //- Its tangential part [Pa], current iteration
+        vectorField tractionT_;
+
+        //- The body point in the tool's frame, current iteration
+        vectorField position_;
+
+        //- Active set (1: in contact)
+        scalarField active_;
+
+        //- Friction history: the last converged step
+        vectorField tractionTOld_;
+        vectorField positionOld_;
+        scalarField activeOld_;
+
+
+    // Not written
+
+        scalarField gap_;
+        labelList openCount_;
+        labelList warmPatch_;
+        label timeIndex_;
+        summary summary_;
+        bool warned_;
+
+
+    // Private Member Functions
+
+        //- Read and check the keywords
+        void readSettings(const dictionary& dict);
+
+        //- The surface (shared, built on first use)
+        const nagataRigidSurface& surface() const;
+
+        //- Project the evaluation points: face gap, unit normal in the global
+        //- frame and the body point in the tool's frame
+        void project
+        (
+            scalarField& gap,
+            vectorField& normal,
+            vectorField& position,
+            const scalar radius
+        );
+
+        //- Start of a new time step: commit the friction history, log
+        void beginTimeStep();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("nagataContact");
+
+
+    // Constructors
+
+        nagataContactFvPatchVectorField
+        (
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&
+        );
+
+        nagataContactFvPatchVectorField
+        (
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&,
+            const dictionary&
+        );
+
+        nagataContactFvPatchVectorField
+        (
+            const nagataContactFvPatchVectorField&,
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&,
+            const fvPatchFieldMapper&
+        );
+
+        nagataContactFvPatchVectorField
+        (
+            const nagataContactFvPatchVectorField&
+        );
+
+        virtual tmp<fvPatchVectorField> clone() const
+        {
+            return tmp<fvPatchVectorField>
+            (
+                new nagataContactFvPatchVectorField(*this)
+            );
+        }
+
+        nagataContactFvPatchVectorField
+        (
+            const nagataContactFvPatchVectorField&,
+            const DimensionedField<vector, volMesh>&
+        );
+
+        virtual tmp<fvPatchVectorField> clone
+        (
+            const DimensionedField<vector, volMesh>& iF
+        ) const
+        {
+            return tmp<fvPatchVectorField>
+            (
+                new nagataContactFvPatchVectorField(*this, iF)
+            );
+        }
+
+
+    // Member Functions
+
+        //- Contact traction on the body [Pa]
+        const vectorField& traction() const
+        {
+            return traction_;
+        }
+
+        //- Signed gap of the evaluation points [m]
+        const scalarField& gap() const
+        {
+            return gap_;
+        }
+
+        //- Active set (1 in contact)
+        const scalarField& active() const
+        {
+            return active_;
+        }
+
+        //- The latest iteration's figures, this processor
+        const summary& contactSummary() const
+        {
+            return summary_;
+        }
+
+        // Mapping
+
+            virtual void autoMap(const fvPatchFieldMapper&);
+
+            virtual void rmap
+            (
+                const fvPatchVectorField&,
+                const labelList&
+            );
+
+        // Evaluation
+
+            virtual void updateCoeffs();
+
+        // I-O
+
+            virtual void write(Ostream&) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

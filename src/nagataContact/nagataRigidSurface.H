@@ -1,0 +1,166 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+-------------------------------------------------------------------------------
+Class
+    Foam::nagataRigidSurface
+
+Description
+    A rigid tool surface read once from constant/triSurface with OpenFOAM's
+    triSurface reader (any format it reads: STL, OBJ, VTK, ...) and built by
+    the nagata core (libnagata).  Held in the Time registry under a name
+    made of the file and the build settings, so that every patch naming the
+    same file with the same settings shares one surface in memory.
+
+    Also the OpenFOAM <-> C adapter for surfaces and build settings: reading
+    and checking the keywords surfaceModel, pointNormals, featureAngle and
+    flipNormals, with errors that name the keyword, the value and the
+    allowed values.
+
+Usage
+    The keywords, in the dictionary of the boundary condition or utility:
+    \table
+        Property     | Description                               | Required | Default
+        surface      | file in constant/triSurface               | yes      |
+        surfaceModel | nagata or flat                            | no       | nagata
+        pointNormals | angle, equal (the paper) or area weights  | no       | angle
+        featureAngle | [deg] sharper edges are creases, [0,180]  | no       | 60
+        flipNormals  | reverse the side the gap is positive on   | no       | false
+    \endtable
+
+SourceFiles
+    nagataRigidSurface.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef nagataRigidSurface_H
+#define nagataRigidSurface_H
+
+#include "regIOobject.H"
+#include "dictionary.H"
+#include "fileName.H"
+#include "pointField.H"
+
+#include "nagata/nagata.h"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class Time;
+
+/*---------------------------------------------------------------------------*\
+                      Class nagataRigidSurface Declaration
+\*---------------------------------------------------------------------------*/
+
+class nagataRigidSurface
+:
+    public regIOobject
+{
+    // Private Data
+
+        //- The file read, with its path
+        fileName file_;
+
+        //- The built surface (owned)
+        ng_surface* surface_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("nagataRigidSurface");
+
+
+    // Constructors
+
+        //- Read file and build with config; errors name dict's keywords
+        nagataRigidSurface
+        (
+            const IOobject& io,
+            const fileName& file,
+            const ng_surface_config& config,
+            const dictionary& dict
+        );
+
+        //- No copy
+        nagataRigidSurface(const nagataRigidSurface&) = delete;
+
+
+    //- Destructor
+    virtual ~nagataRigidSurface();
+
+
+    // Static Functions
+
+        //- The build settings from dict (keywords above), checked
+        static ng_surface_config readConfig(const dictionary& dict);
+
+        //- The shared surface of dict's "surface" file and settings:
+        //- found in, or added to, the registry of runTime
+        static const nagataRigidSurface& New
+        (
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+        //- Word-valued keyword checked against the allowed words:
+        //- FatalIOError naming keyword, value and the allowed values
+        static label readChoice
+        (
+            const dictionary& dict,
+            const word& keyword,
+            const wordList& allowed,
+            const label deflt
+        );
+
+        //- Scalar keyword in [lo, hi] (open ends when the flags say so):
+        //- FatalIOError naming keyword and value when not a number or
+        //- outside the range
+        static scalar readScalar
+        (
+            const dictionary& dict,
+            const word& keyword,
+            const scalar deflt,
+            const scalar lo,
+            const scalar hi,
+            const bool loOpen = false,
+            const bool hiOpen = false
+        );
+
+
+    // Member Functions
+
+        //- The core's surface
+        const ng_surface* surface() const
+        {
+            return surface_;
+        }
+
+        //- The file it was read from
+        const fileName& file() const
+        {
+            return file_;
+        }
+
+        //- A length scale of the surface (mean edge length)
+        scalar lengthScale() const
+        {
+            return ng_surface_length_scale(surface_);
+        }
+
+        //- Nothing to write
+        virtual bool writeData(Ostream&) const
+        {
+            return true;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
