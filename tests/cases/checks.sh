@@ -1,0 +1,108 @@
+#----------------------------------------------------------------------------
+# Case-level checks of tests/Alltest (sourced).  Each runs in its own folder
+# under tests/results, prints what it measured, and returns 0 when every
+# figure is within its reference and tolerance.  $top is the project.
+#----------------------------------------------------------------------------
+
+# csv_field file variant column: one figure of a tutorial's results.csv
+csv_field()
+{
+    awk -F, -v v="$2" -v c="$3" 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i }
+        $1 == v { print $col[c] }' "$1"
+}
+
+# within value lo hi: lo <= value <= hi
+within()
+{
+    awk -v x="$1" -v lo="$2" -v hi="$3" 'BEGIN { exit !(x >= lo && x <= hi) }'
+}
+
+# The compressed tube (paper 5.1), issue 3: on the non-conformal mesh B,
+# Nagata within 2% of Lame with an oscillation below 2%; flat clearly
+# oscillating; mesh A close to Lame for both; the implicit scheme within
+# 1.5x the outer iterations of the same case with its traction prescribed.
+check_compressed_tube()
+{
+    cp -r "$top/tutorials/compressedTube" . && cd compressedTube && ./Allclean
+    ./Allrun > log.Allrun 2>&1 || { tail -n 20 log.Allrun; return 1; }
+    cat results.md
+    local csv=results.csv ok=0 e o
+    for v in A-nagata A-flat B-nagata
+    do
+        e=$(csv_field $csv $v error)
+        within "$e" -0.02 0.02 || { echo "FAIL: $v error against Lame $e (limit 2%)"; ok=1; }
+    done
+    o=$(csv_field $csv B-nagata oscillation)
+    within "$o" 0 0.02 || { echo "FAIL: B-nagata oscillation $o (limit 2%)"; ok=1; }
+    local of
+    of=$(csv_field $csv B-flat oscillation)
+    within "$of" 0.2 1e9 || { echo "FAIL: B-flat oscillation $of, expected clearly oscillating (> 20%)"; ok=1; }
+    local it ip
+    it=$(csv_field $csv B-nagata outer_iterations)
+    ip=$(csv_field $csv prescribed outer_iterations)
+    within "$it" 1 "$(awk -v p=$ip 'BEGIN{print 1.5*p}')" \
+        || { echo "FAIL: implicit scheme $it outer iterations, prescribed traction $ip (limit 1.5x)"; ok=1; }
+    [ "$ok" = 0 ] && echo "B-nagata error $(csv_field $csv B-nagata error), oscillation $o; B-flat oscillation $of; outer iterations $it (prescribed traction: $ip)"
+    return $ok
+}
+
+# The function object's force equals the integral of the written contact
+# traction (1e-6 relative), and p times the contact area (the resultant of the
+# mean pressure over the faces in contact, 1%).
+check_compressed_tube_forces()
+{
+    local run="$top/tests/results/compressedTube/compressedTube/run/B-nagata"
+    [ -d "$run/1" ] || { echo "needs the compressedTube check's run"; return 1; }
+    local dat="$run/postProcessing/contact/0/outer.dat"
+    local faces="$run/postProcessing/contact/1/outer_faces.dat"
+    foamDictionary -entry boundaryField.outer.contactTraction -value "$run/1/D" \
+        | tr '()' '\n\n' | awk 'NF == 3' > traction.txt
+    [ "$(wc -l < traction.txt)" = 40 ] || { echo "contactTraction: expected 40 vectors"; return 1; }
+    # integral of the written traction: sum t_i A_i, areas from the face file
+    awk 'NR > 1 { print $13 }' "$faces" | paste -d' ' traction.txt - \
+        | awk -v dat="$dat" 'BEGIN {
+            while ((getline line < dat) > 0) if (line !~ /^#/) last = line
+            split(last, f, " "); fx = f[2]; fy = f[3]
+        }
+        { sx += $1*$4; sy += $2*$4 }
+        END {
+            rel = sqrt((sx - fx)^2 + (sy - fy)^2)/sqrt(fx^2 + fy^2)
+            printf "function object F = (%.8g %.8g), integral of contactTraction (%.8g %.8g): relative difference %.2e\n", fx, fy, sx, sy, rel
+            exit !(rel < 1e-6)
+        }' || { echo "FAIL: force and traction integral differ"; return 1; }
+    # p times the area: resultant of the mean pressure over the contact faces
+    awk -v dat="$dat" 'BEGIN {
+            while ((getline line < dat) > 0) if (line !~ /^#/) last = line
+            split(last, f, " "); F = sqrt(f[2]^2 + f[3]^2)
+        }
+        NR > 1 && $12 > 0.5 { p += $8*$13; A += $13; nx += $4*$13; ny += $5*$13 }
+        END {
+            pm = p/A; R = pm*sqrt(nx^2 + ny^2)
+            printf "|F| = %.6g N, mean pressure %.6g Pa x contact area %.6g m2 (resultant %.6g N): relative difference %.2e\n", F, pm, A, R, (F - R)/R
+            exit !((F - R)/R < 0.01 && (R - F)/R < 0.01)
+        }' "$faces" || { echo "FAIL: |F| is not p times the contact area to 1%"; return 1; }
+    echo "force = integral of the traction field; |F| = p x area to 1%"
+}
+
+# The implicit scheme converges for penaltyScale 0.1, 10 (above) and 1e4
+check_compressed_tube_penalty()
+{
+    cp -r "$top/tutorials/compressedTube" . && cd compressedTube && ./Allclean
+    local s ok=0 summary=""
+    for s in 0.1 1e4
+    do
+        ./Allrun -penaltyScale $s -only B-nagata > log.Allrun.$s 2>&1 \
+            || { tail -n 20 log.Allrun.$s; return 1; }
+        cp results.md results.$s.md
+        cat results.md
+        local it e
+        it=$(csv_field results.csv B-nagata outer_iterations)
+        e=$(csv_field results.csv B-nagata error)
+        # converged: stopped on the D tolerance before nCorrectors (20000)
+        within "$it" 1 19999 || { echo "FAIL: penaltyScale $s did not converge ($it iterations)"; ok=1; }
+        within "$e" -0.05 0.05 || { echo "FAIL: penaltyScale $s error $e"; ok=1; }
+        summary="$summary penaltyScale $s: $it iterations, error $e;"
+    done
+    echo "$summary"
+    return $ok
+}
