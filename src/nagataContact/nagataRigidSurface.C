@@ -35,10 +35,15 @@ Foam::label Foam::nagataRigidSurface::readChoice
     const label i = tok.isWord() ? allowed.find(tok.wordToken()) : -1;
     if (i < 0 || !is.eof())
     {
+        string words;
+        for (const word& w : allowed)
+        {
+            words += (words.empty() ? "" : " | ") + w;
+        }
         FatalIOErrorInFunction(dict)
             << "keyword " << keyword << ": unknown value '"
             << e->stream().toString().c_str()
-            << "'; allowed values: " << allowed << nl
+            << "'; allowed values: " << words.c_str() << nl
             << exit(FatalIOError);
     }
     return i;
@@ -78,7 +83,16 @@ Foam::scalar Foam::nagataRigidSurface::readScalar
         FatalIOErrorInFunction(dict)
             << "keyword " << keyword << ": value " << value
             << " is outside the allowed range " << (loOpen ? "(" : "[")
-            << lo << ", " << hi << (hiOpen ? ")" : "]") << nl
+            << lo << ", ";
+        if (hi >= GREAT)
+        {
+            FatalIOError << "infinity)";
+        }
+        else
+        {
+            FatalIOError << hi << (hiOpen ? ")" : "]");
+        }
+        FatalIOError << nl
             << exit(FatalIOError);
     }
     return value;

@@ -106,3 +106,65 @@ check_compressed_tube_penalty()
     echo "$summary"
     return $ok
 }
+
+# Bad dictionary entries and a missing surface stop the solver with a
+# FatalIOError naming the keyword and the value (or the file), issue 3.
+check_bad_input()
+{
+    cp -r "$top/tutorials/compressedTube" case && cd case && ./Allclean
+    mkdir -p constant/triSurface
+    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 \
+        > constant/triSurface/rigidTube.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    cp 0/D D.orig
+    local ok=0 n=0
+    # expect entry value pattern...: the solver must fail and print every pattern
+    expect()
+    {
+        local entry="$1" value="$2" file="0/D" status
+        shift 2
+        cp D.orig 0/D
+        case "$entry" in
+            functions.*) file=system/controlDict ;;
+            *) entry="boundaryField.outer.$entry" ;;
+        esac
+        cp "$top/tutorials/compressedTube/system/controlDict" system/controlDict
+        foamDictionary -entry "$entry" -set "$value" "$file" > /dev/null
+        solidDisplacementFoam > log.bad 2>&1
+        status=$?
+        n=$((n + 1))
+        if [ "$status" = 0 ] || [ "$status" -gt 128 ]
+        then
+            echo "FAIL: $entry = $value: exit status $status (expected a FatalError, no crash)"
+            ok=1
+            return
+        fi
+        local pattern
+        for pattern in "$@"
+        do
+            grep -q -- "$pattern" log.bad || {
+                echo "FAIL: $entry = $value: no '$pattern' in the message:"
+                grep -A4 'FATAL' log.bad
+                ok=1
+                return
+            }
+        done
+        echo "$entry = $value: $(grep -m1 -E 'keyword|function object|surface file' log.bad | sed 's/^ *//')"
+    }
+    expect surfaceModel smooth "keyword surfaceModel" "smooth" "allowed values" "nagata" "flat"
+    expect pointNormals median "keyword pointNormals" "median" "angle"
+    expect evaluateAt cells "keyword evaluateAt" "cells" "faces" "points"
+    expect contactScheme semi "keyword contactScheme" "implicit" "explicit"
+    expect penaltyScale -5 "keyword penaltyScale" "-5" "outside the allowed range"
+    expect penaltyFactor 0 "keyword penaltyFactor" "outside the allowed range"
+    expect frictionCoeff lots "keyword frictionCoeff" "lots" "is not a number"
+    expect frictionCoeff -0.1 "keyword frictionCoeff" "outside the allowed range"
+    expect relaxationFactor 1.5 "keyword relaxationFactor" "1.5" "(0, 1]"
+    expect relaxationFactor 0 "keyword relaxationFactor" "(0, 1]"
+    expect featureAngle 200 "keyword featureAngle" "200" "[0, 180]"
+    expect surface missing.stl "keyword surface" "missing.stl" "does not exist"
+    expect functions.contact.patches "(inner)" "patch inner" "not nagataContact"
+    expect functions.contact.patches "(nowhere)" "nowhere" "no patch of the mesh"
+    [ "$ok" = 0 ] && echo "$n bad inputs, each stopped with a message naming it"
+    return $ok
+}
