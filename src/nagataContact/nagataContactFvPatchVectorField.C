@@ -215,6 +215,8 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
     tractionTOld_ = tractionT_;
     positionOld_ = position_;
     activeOld_ = active_;
+    residualPrev_.clear();
+    omega_ = relaxationFactor_;
     timeIndex_ = db().time().timeIndex();
 }
 
@@ -246,6 +248,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(p.size(), 0),
     gap_(p.size(), GREAT),
     openCount_(p.size(), 0),
+    omega_(0.5),
     timeIndex_(-1),
     warned_(false)
 {
@@ -314,6 +317,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_, mapper),
     gap_(ptf.gap_, mapper),
     openCount_(p.size(), 0),
+    omega_(ptf.omega_),
     timeIndex_(ptf.timeIndex_),
     warned_(ptf.warned_)
 {}
@@ -345,6 +349,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
+    residualPrev_(ptf.residualPrev_),
+    omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
     summary_(ptf.summary_),
@@ -379,6 +385,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
+    residualPrev_(ptf.residualPrev_),
+    omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
     summary_(ptf.summary_),
@@ -399,6 +407,7 @@ void Foam::nagataContactFvPatchVectorField::autoMap(const fvPatchFieldMapper& m)
     positionOld_.autoMap(m);
     activeOld_.autoMap(m);
     gap_.autoMap(m);
+    residualPrev_.clear();
     openCount_.setSize(size(), 0);
     warmPatch_.clear();
 }
@@ -421,6 +430,7 @@ void Foam::nagataContactFvPatchVectorField::rmap
     positionOld_.rmap(t.positionOld_, addr);
     activeOld_.rmap(t.activeOld_, addr);
     gap_.rmap(t.gap_, addr);
+    residualPrev_.clear();
     openCount_.setSize(size(), 0);
     warmPatch_.clear();
 }
@@ -639,11 +649,23 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     }
     else
     {
-        const vectorField t
-        (
-            relaxationFactor_*(tN + tT)
-          + (1 - relaxationFactor_)*(traction_/rho)
-        );
+        // t_{n+1} = t_n + omega_n r_n, r_n = t_target - t_n, with Aitken's
+        // omega_n = -omega_{n-1} r_{n-1}.(r_n - r_{n-1})/|r_n - r_{n-1}|^2
+        const vectorField tOld(traction_/rho);
+        const vectorField r(tN + tT - tOld);
+        if (residualPrev_.size() == r.size())
+        {
+            const vectorField dr(r - residualPrev_);
+            const scalar num = gSum(residualPrev_ & dr);
+            const scalar den = gSum(magSqr(dr));
+            if (den > 0)
+            {
+                omega_ = -omega_*num/den;
+            }
+            omega_ = min(max(omega_, 1e-8), relaxationFactor_);
+        }
+        residualPrev_ = r;
+        const vectorField t(tOld + omega_*r);
         valueFraction() = Zero;
         refValue() = D0;
         refGrad() = (t - S)/twoMuLambda;

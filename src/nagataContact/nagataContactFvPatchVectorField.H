@@ -25,7 +25,10 @@ Description
         refGrad       = (t_tangential - S)/(2mu+lambda)
     with S = n.sigmaD - (2mu+lambda) snGrad(D) the explicit part, exactly as
     tractionDisplacement sets it; inactive faces are traction free.
-    contactScheme explicit: the paper's relaxed traction, pure Neumann.
+    contactScheme explicit: the paper's relaxed traction, pure Neumann, with
+    Aitken's dynamic relaxation factor (started at relaxationFactor each
+    time step): a fixed factor must stay below the body's stiffness over the
+    penalty, which makes the iteration crawl or diverge (DESIGN.md).
 
     Active set: a face enters contact when its gap turns negative and leaves
     only after its gap has exceeded releaseTolerance*h for releaseIterations
@@ -165,6 +168,11 @@ private:
 
         scalarField gap_;
         labelList openCount_;
+
+        //- Explicit scheme: Aitken's dynamic relaxation (Kuettler & Wall
+        //- 2008), the last residual and factor; reset every time step
+        vectorField residualPrev_;
+        scalar omega_;
         labelList warmPatch_;
         label timeIndex_;
         summary summary_;

@@ -168,3 +168,51 @@ check_bad_input()
     [ "$ok" = 0 ] && echo "$n bad inputs, each stopped with a message naming it"
     return $ok
 }
+
+# Partial contact (issue 3): a rigid cylinder (R = 50 mm, 40 facets of 1
+# degree, Nagata) pressed 0.1 mm into the top of a block (80 x 40 cells of
+# 0.5 mm): the contact edge lies inside the patch.  The implicit scheme must
+# converge (D 1e-9 before nCorrectors) with a settled contact width (the
+# explicit scheme still locks into a cycle here: issue 3 is open on it); the
+# contact half-width and peak pressure are compared with Hertz (plane strain
+# cylinder on a half-space, with the load the run produced):
+#     a = sqrt(4 P' R/(pi E*)),  p0 = 2 P'/(pi a),  E* = E/(1 - nu^2)
+# The half-width counts the active faces (+- half a face, 0.25 mm); the
+# block is 20 mm deep, not a half-space: 5% on p0.
+check_partial_contact()
+{
+    local scheme ok=0 summary=""
+    mkdir -p constant/triSurface
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
+        -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    cp 0/D D.orig
+    for scheme in implicit
+    do
+        rm -rf 1 postProcessing
+        cp D.orig 0/D
+        foamDictionary -entry boundaryField.top.contactScheme -set $scheme 0/D > /dev/null
+        solidDisplacementFoam > log.$scheme 2>&1 || { tail -n 20 log.$scheme; return 1; }
+        local iters line
+        iters=$(grep -c 'Solving for Dx' log.$scheme)
+        line=$(awk -v iters=$iters -v scheme=$scheme 'NR > 1 {
+                if ($12 > 0.5) { n++; F += -$10*$13 }
+                if ($8 > pmax) pmax = $8
+            }
+            END {
+                E = 2e8; nu = 0.3; R = 0.05; t = 0.001; w = 0.0005
+                Es = E/(1 - nu*nu); P = F/t
+                a = sqrt(4*P*R/(3.141592653589793*Es)); p0 = 2*P/(3.141592653589793*a)
+                half = n*w/2
+                printf "%s: %d outer iterations, %d faces in contact: half-width %.3f mm (Hertz %.3f), peak %.3f MPa (Hertz %.3f)\n", scheme, iters, n, 1000*half, 1000*a, pmax/1e6, p0/1e6
+                bad = iters >= 20000 || half < a - w/2 || half > a + w/2 || pmax < 0.95*p0 || pmax > 1.05*p0
+                exit bad
+            }' postProcessing/contact/1/top_faces.dat)
+        local status=$?
+        echo "$line"
+        [ $status = 0 ] || { echo "FAIL: $scheme"; ok=1; }
+        summary="$summary $line;"
+    done
+    echo "$summary"
+    return $ok
+}
