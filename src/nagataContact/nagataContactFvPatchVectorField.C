@@ -566,6 +566,12 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     const septernion motion =
         motion_.valid() ? motion_->transformation() : septernion::I;
     vectorField tN(size(), Zero), tT(size(), Zero);
+    // implicit scheme, faces that stick: the tangential displacement they
+    // are held at, D_t - slip + t_history/k (a Robin condition like the
+    // normal one; an explicit stick spring k would need a relaxation factor
+    // below the body's stiffness over k)
+    boolList stick(size(), false);
+    vectorField stickTarget(size(), Zero);
     summary_.normalForce = Zero;
     summary_.tangentialForce = Zero;
     summary_.area = 0;
@@ -608,19 +614,38 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         (
             vector(res.traction_t[0], res.traction_t[1], res.traction_t[2])
         );
+        if (implicit_ && frictionCoeff_ > 0 && res.active && !res.slipping)
+        {
+            const tensor Pt(I - sqr(m[i]));
+            const vector slip
+            (
+                hasHistory
+              ? Pt & motion.r().transform(pos[i] - positionOld_[i])
+              : Zero
+            );
+            // trial = transported history - k slip, so history = trial + k slip
+            const vector history(tT[i] + k*slip);
+            stick[i] = true;
+            stickTarget[i] = (Pt & D0[i]) - slip + history/k;
+        }
         ++summary_.activePoints;
         summary_.area += magSf[i];
         summary_.maxPenetration = max(summary_.maxPenetration, -gap[i]);
     }
-    if (frictionCoeff_ == 0)
+    position_ = pos;
+    if (frictionCoeff_ > 0)
     {
-        position_ = pos;
-    }
-    else
-    {
-        // relax the explicit tangential traction between outer iterations
-        tT = relaxationFactor_*tT + (1 - relaxationFactor_)*(tractionT_/rho);
-        position_ = pos;
+        // relax the explicit tangential traction of sliding faces between
+        // outer iterations
+        forAll(tT, i)
+        {
+            if (!stick[i])
+            {
+                tT[i] =
+                    relaxationFactor_*tT[i]
+                  + (1 - relaxationFactor_)*tractionT_[i]/rho[i];
+            }
+        }
     }
 
     // The boundary condition
@@ -635,8 +660,8 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
                   ? penaltyFactor_/rho[i]
                   : penaltyScale_*twoMuLambda[i]*deltaCoeffs[i];
                 const scalar f = k/(k + twoMuLambda[i]*deltaCoeffs[i]);
-                valueFraction()[i] = f*sqr(m[i]);
-                refValue()[i] = ((m[i] & D0[i]) - gap[i])*m[i];
+                valueFraction()[i] = stick[i] ? f*symmTensor::I : f*sqr(m[i]);
+                refValue()[i] = ((m[i] & D0[i]) - gap[i])*m[i] + stickTarget[i];
             }
             else
             {
@@ -644,7 +669,10 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
                 refValue()[i] = D0[i];
             }
         }
-        refGrad() = (tT - S)/twoMuLambda;
+        forAll(tT, i)
+        {
+            refGrad()[i] = ((stick[i] ? Zero : tT[i]) - S[i])/twoMuLambda[i];
+        }
         traction_ = rho*(tN + tT);
     }
     else

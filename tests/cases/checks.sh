@@ -216,3 +216,43 @@ check_partial_contact()
     echo "$summary"
     return $ok
 }
+
+# Coulomb friction (issue 3): a block (20 x 10 cells) pressed 10 um onto a
+# rigid plane, its top then dragged along x over 5 steps, mu = 0.3.
+# Dragged by 1 mm: it slides, |Ft|/Fn = mu to 1% on the last steps.
+# Dragged by 2 um (a shear below mu p): it stays stuck, 0 < |Ft|/Fn < mu.
+check_friction_sliding()
+{
+    local drag ok=0 summary=""
+    for drag in 1e-3 2e-6
+    do
+        rm -rf run.$drag && mkdir run.$drag && cp -r 0 constant system run.$drag/
+        (
+            cd run.$drag || exit 1
+            sed -i "s/DRAG/$drag/" 0/D
+            blockMesh > log.blockMesh 2>&1 && solidDisplacementFoam > log.solidDisplacementFoam 2>&1
+        ) || { tail -n 20 run.$drag/log.solidDisplacementFoam; return 1; }
+        local line status
+        line=$(awk -v drag=$drag -v mu=0.3 '!/^#/ {
+                n++; ratio[n] = sqrt($8^2 + $9^2)/sqrt($5^2 + $6^2); act[n] = $13
+            }
+            END {
+                if (drag > 1e-4) {
+                    bad = 0
+                    for (i = n - 2; i <= n; i++) if (ratio[i] < 0.99*mu || ratio[i] > 1.01*mu || act[i] != 20) bad = 1
+                    printf "dragged %s m: sliding, |Ft|/Fn = %.5f %.5f %.5f on the last steps (mu %.1f)", drag, ratio[n-2], ratio[n-1], ratio[n], mu
+                } else {
+                    bad = 0
+                    for (i = 2; i <= n; i++) if (!(ratio[i] > 0 && ratio[i] < mu)) bad = 1
+                    printf "dragged %s m: stuck, |Ft|/Fn from %.4f to %.4f (< mu %.1f)", drag, ratio[2], ratio[n], mu
+                }
+                exit bad
+            }' run.$drag/postProcessing/contact/0/bottom.dat)
+        status=$?
+        echo "$line"
+        [ $status = 0 ] || { echo "FAIL: $line"; ok=1; }
+        summary="$summary $line;"
+    done
+    echo "$summary"
+    return $ok
+}
