@@ -156,6 +156,44 @@ const Foam::nagataRigidSurface& Foam::nagataRigidSurface::New
 }
 
 
+ng_surface* Foam::nagataRigidSurface::build
+(
+    const triSurface& tri,
+    const ng_surface_config& config,
+    ng_surface_info& info
+)
+{
+    const pointField& pts = tri.points();
+    List<double> coords(3*pts.size());
+    forAll(pts, i)
+    {
+        for (direction c = 0; c < 3; ++c)
+        {
+            coords[3*i + c] = pts[i][c];
+        }
+    }
+    List<ng_index> tris(3*tri.size());
+    forAll(tri, i)
+    {
+        for (label k = 0; k < 3; ++k)
+        {
+            tris[3*i + k] = tri[i][k];
+        }
+    }
+
+    ng_surface_input in;
+    in.n_points = size_t(pts.size());
+    in.points = coords.cdata();
+    in.n_triangles = size_t(tri.size());
+    in.triangles = tris.cdata();
+    in.point_normals = nullptr;
+
+    ng_surface* surf = nullptr;
+    ng_surface_build(&in, &config, &surf, &info);
+    return surf;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::nagataRigidSurface::nagataRigidSurface
@@ -185,33 +223,9 @@ Foam::nagataRigidSurface::nagataRigidSurface
             << " holds no triangles" << nl << exit(FatalIOError);
     }
 
-    const pointField& pts = tri.points();
-    List<double> coords(3*pts.size());
-    forAll(pts, i)
-    {
-        for (direction c = 0; c < 3; ++c)
-        {
-            coords[3*i + c] = pts[i][c];
-        }
-    }
-    List<ng_index> tris(3*tri.size());
-    forAll(tri, i)
-    {
-        for (label k = 0; k < 3; ++k)
-        {
-            tris[3*i + k] = tri[i][k];
-        }
-    }
-
-    ng_surface_input in;
-    in.n_points = size_t(pts.size());
-    in.points = coords.cdata();
-    in.n_triangles = size_t(tri.size());
-    in.triangles = tris.cdata();
-    in.point_normals = nullptr;
-
     ng_surface_info info;
-    const ng_status st = ng_surface_build(&in, &config, &surface_, &info);
+    surface_ = build(tri, config, info);
+    const ng_status st = info.status;
     if (st != NG_OK)
     {
         const bool isPoint =

@@ -48,6 +48,7 @@ namespace Foam
 {
 
 class Time;
+class triSurface;
 
 /*---------------------------------------------------------------------------*\
                       Class nagataRigidSurface Declaration
@@ -102,6 +103,15 @@ public:
         (
             const Time& runTime,
             const dictionary& dict
+        );
+
+        //- Build the core's surface from a triSurface; nullptr on failure,
+        //- with the status and the first bad item in info
+        static ng_surface* build
+        (
+            const triSurface& tri,
+            const ng_surface_config& config,
+            ng_surface_info& info
         );
 
         //- Word-valued keyword checked against the allowed words:

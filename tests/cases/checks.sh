@@ -256,3 +256,23 @@ check_friction_sliding()
     echo "$summary"
     return $ok
 }
+
+# nagataSurface (issue 3): on the 13-facet tube strip of radius 64 mm, the
+# largest flat-to-Nagata distance is the sagitta R(1 - cos(theta/2)) of a
+# facet of theta = 98/13 degrees, to 2% (the Nagata arc is within 1e-6 R of
+# the circle); the refined surface is written as VTK and STL.
+check_nagata_surface()
+{
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.064 -v n=13 -v th0=-4 -v th1=94 \
+        -v z0=-0.001 -v z1=0.002 > tube.stl
+    nagataSurface tube.stl -refine 8 -output tube_smoothed > log.nagataSurface 2>&1 \
+        || { tail -n 20 log.nagataSurface; return 1; }
+    [ -s tube_smoothed.vtk ] && [ -s tube_smoothed.stl ] || { echo "no VTK/STL written"; return 1; }
+    local d
+    d=$(sed -n 's/.*distance: max \([^,]*\),.*/\1/p' log.nagataSurface)
+    awk -v d="$d" 'BEGIN {
+        s = 0.064*(1 - cos(98/13/2*3.141592653589793/180))
+        printf "max flat-to-Nagata distance %.6g m, sagitta %.6g m (%.2f%%)\n", d, s, 100*(d - s)/s
+        exit !(d > 0.98*s && d < 1.02*s)
+    }'
+}

@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+-------------------------------------------------------------------------------
+Application
+    nagataSurface
+
+Description
+    Builds a rigid tool surface as the nagataContact boundary condition does
+    (same keywords, as options) and reports what it found: triangles, edges,
+    open boundary edges, creases, guarded edges, and the largest and mean
+    distance between the flat and the Nagata surface.  Writes the smoothed
+    surface refined n x n per triangle as <output>.vtk and <output>.stl, so
+    it can be looked at before running.
+
+Usage
+    nagataSurface <surfaceFile> [OPTIONS]
+
+    \table
+        Option          | Description                         | Default
+        -surfaceModel   | nagata or flat                      | nagata
+        -pointNormals   | angle, equal or area                | angle
+        -featureAngle   | creases are sharper [deg]           | 60
+        -flipNormals    | reverse the normals                 | off
+        -refine         | subdivisions per triangle edge      | 4
+        -output         | output file name without extension  | <surface>_smoothed
+    \endtable
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "triSurface.H"
+#include "OSspecific.H"
+#include "IStringStream.H"
+#include "nagataRigidSurface.H"
+
+using namespace Foam;
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Build a rigid surface as nagataContact does, report it and write the"
+        " smoothed surface refined (VTK and STL)"
+    );
+    argList::noParallel();
+    argList::noFunctionObjects();
+    argList::addArgument("surfaceFile");
+    argList::addOption("surfaceModel", "word", "nagata (default) or flat");
+    argList::addOption("pointNormals", "word", "angle (default), equal or area");
+    argList::addOption("featureAngle", "deg", "crease angle (default 60)");
+    argList::addBoolOption("flipNormals", "reverse the side the gap is positive on");
+    argList::addOption("refine", "n", "subdivisions per triangle edge (default 4)");
+    argList::addOption("output", "name", "output name without extension");
+    argList args(argc, argv, false, false, false);
+
+    const fileName file(args[1]);
+    if (!isFile(file))
+    {
+        FatalErrorInFunction
+            << "surface file " << file << " does not exist" << exit(FatalError);
+    }
+
+    // The options as the boundary condition's keywords, checked the same way
+    string text;
+    for (const word key : {"surfaceModel", "pointNormals", "featureAngle"})
+    {
+        if (args.found(key))
+        {
+            text += key + " " + args[key] + ";\n";
+        }
+    }
+    IStringStream is(text);
+    dictionary dict(is);
+    dict.add("surface", file);
+    dict.add("flipNormals", args.found("flipNormals"));
+    const ng_surface_config cfg = nagataRigidSurface::readConfig(dict);
+    const label n = args.getOrDefault<label>("refine", 4);
+    if (n < 1)
+    {
+        FatalErrorInFunction
+            << "option -refine: " << n << " must be at least 1" << exit(FatalError);
+    }
+
+    const triSurface tri(file);
+    ng_surface_info info;
+    ng_surface* surf = nagataRigidSurface::build(tri, cfg, info);
+    if (!surf)
+    {
+        FatalErrorInFunction
+            << "surface file " << file << ": " << ng_strerror(info.status)
+            << " (item " << info.bad_item << ")" << exit(FatalError);
+    }
+
+    // Distance between flat and Nagata, and the refined surface
+    pointField pts;
+    DynamicList<labelledTri> faces;
+    DynamicList<point> points;
+    scalar maxDist = 0, sumDist = 0;
+    label nSamples = 0;
+    forAll(tri, t)
+    {
+        const point& a = tri.points()[tri[t][0]];
+        const point& b = tri.points()[tri[t][1]];
+        const point& c = tri.points()[tri[t][2]];
+        const label base = points.size();
+        for (label i = 0; i <= n; ++i)
+        {
+            for (label j = 0; j <= i; ++j)
+            {
+                const scalar eta = scalar(i)/n, zeta = scalar(j)/n;
+                double x[3];
+                ng_patch_point(surf, t, eta, zeta, x);
+                const point p(x[0], x[1], x[2]);
+                const point flat = a*(1 - eta) + b*(eta - zeta) + c*zeta;
+                maxDist = max(maxDist, mag(p - flat));
+                sumDist += mag(p - flat);
+                ++nSamples;
+                points.append(p);
+            }
+        }
+        // grid point (i, j) sits at base + i(i+1)/2 + j
+        auto at = [base](label i, label j) { return base + i*(i + 1)/2 + j; };
+        for (label i = 0; i < n; ++i)
+        {
+            for (label j = 0; j <= i; ++j)
+            {
+                faces.append(labelledTri(at(i, j), at(i + 1, j), at(i + 1, j + 1), 0));
+                if (j < i)
+                {
+                    faces.append(labelledTri(at(i, j), at(i + 1, j + 1), at(i, j + 1), 0));
+                }
+            }
+        }
+    }
+
+    Info<< "surface " << file << nl
+        << "    triangles      " << tri.size() << nl
+        << "    points         " << tri.nPoints() << nl
+        << "    edges          " << info.n_edges << nl
+        << "    open edges     " << info.n_boundary_edges << nl
+        << "    crease edges   " << info.n_crease_edges
+        << " (feature angle " << cfg.feature_angle << " deg)" << nl
+        << "    guarded edges  " << info.n_guarded_edges << nl
+        << "    mean edge      " << info.mean_edge_length << nl
+        << "    flat to " << (cfg.model == NG_MODEL_FLAT ? "flat" : "Nagata")
+        << " distance: max " << maxDist << ", mean " << sumDist/max(nSamples, 1)
+        << " (" << maxDist/max(info.mean_edge_length, VSMALL)
+        << " mean edges)" << nl;
+
+    const word output
+    (
+        args.getOrDefault<word>("output", file.nameLessExt() + "_smoothed")
+    );
+    const triSurface refined(faces, pointField(points));
+    refined.write(output + ".vtk");
+    refined.write(output + ".stl");
+    Info<< "wrote " << output << ".vtk and " << output << ".stl ("
+        << refined.size() << " triangles, " << n << "x" << n
+        << " per triangle)" << endl;
+
+    ng_surface_destroy(surf);
+    return 0;
+}
