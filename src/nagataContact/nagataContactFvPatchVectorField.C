@@ -518,22 +518,28 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     project(gap, m, pos, radius);
     gap_ = gap;
 
-    if (!warned_ && returnReduce(size(), sumOp<label>()) > 0)
+    // Normals facing away from the body make most points that read as
+    // penetrating do so by more than a cell size: say so, once
+    if (!warned_)
     {
         warned_ = true;
-        label deep = 0;
+        label penetrating = 0, deep = 0;
         forAll(gap, i)
         {
-            deep += gap[i] < -2/deltaCoeffs[i];
+            penetrating += gap[i] < 0;
+            deep += gap[i] < -1/deltaCoeffs[i];
         }
-        if (returnReduce(deep, sumOp<label>()) > returnReduce(size(), sumOp<label>())/2)
+        reduce(penetrating, sumOp<label>());
+        reduce(deep, sumOp<label>());
+        if (deep > 0 && 2*deep > penetrating)
         {
             WarningInFunction
-                << "most faces of patch " << patch().name()
-                << " start more than two cell sizes behind the surface "
+                << deep << " of the " << penetrating << " faces of patch "
+                << patch().name() << " that start behind the surface "
                 << settings_.get<fileName>("surface")
-                << ": its normals probably face away from the body;"
-                << " set flipNormals true" << endl;
+                << " are more than a cell size deep: its normals probably"
+                << " face away from the body; if so, set flipNormals true"
+                << endl;
         }
     }
 

@@ -165,7 +165,23 @@ check_bad_input()
     expect surface missing.stl "keyword surface" "missing.stl" "does not exist"
     expect functions.contact.patches "(inner)" "patch inner" "not nagataContact"
     expect functions.contact.patches "(nowhere)" "nowhere" "no patch of the mesh"
-    [ "$ok" = 0 ] && echo "$n bad inputs, each stopped with a message naming it"
+    # inverted normals: the indenter of partialContact without flipNormals
+    cd .. && cp -r "$top/tests/cases/partialContact" flipped && cd flipped
+    mkdir -p constant/triSurface
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
+        -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    foamDictionary -entry boundaryField.top.flipNormals -set false 0/D > /dev/null
+    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
+    blockMesh > log.blockMesh 2>&1
+    solidDisplacementFoam > log.flipped 2>&1
+    if grep -q "set flipNormals true" log.flipped
+    then
+        echo "inverted normals: $(grep -m1 'more than a cell size deep' log.flipped | sed 's/^ *//')"
+    else
+        echo "FAIL: no flipNormals warning for inverted normals"
+        ok=1
+    fi
+    [ "$ok" = 0 ] && echo "$n bad inputs, each stopped with a message naming it; inverted normals warned"
     return $ok
 }
 
