@@ -480,6 +480,9 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     const scalarField twoMuLambda(2*mu + lambda);
     const vectorField n(patch().nf());
     const scalarField& deltaCoeffs = patch().deltaCoeffs();
+    // h: the size of the patch cells normal to the face, twice the distance
+    // from the cell centre to the face (1/deltaCoeffs)
+    const scalarField h(2/deltaCoeffs);
     const fvPatchField<symmTensor>& sigmaD =
         patch().lookupPatchField<volSymmTensorField, symmTensor>("sigmaD");
 
@@ -527,7 +530,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         forAll(gap, i)
         {
             penetrating += gap[i] < 0;
-            deep += gap[i] < -1/deltaCoeffs[i];
+            deep += gap[i] < -h[i];
         }
         reduce(penetrating, sumOp<label>());
         reduce(deep, sumOp<label>());
@@ -553,7 +556,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         }
         else if (active_[i] > 0.5)
         {
-            if (gap[i] > releaseTolerance_/deltaCoeffs[i])
+            if (gap[i] > releaseTolerance_*h[i])
             {
                 if (++openCount_[i] >= releaseIterations_)
                 {
@@ -594,7 +597,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         const scalar k =
             penaltyFactor_ > 0
           ? penaltyFactor_/rho[i]
-          : penaltyScale_*twoMuLambda[i]*deltaCoeffs[i];
+          : penaltyScale_*twoMuLambda[i]/h[i];
         const ng_contact_law law = {k, k, frictionCoeff_};
         const vector mt = motion.r().invTransform(m[i]);
         const double mm[3] = {mt.x(), mt.y(), mt.z()};
@@ -664,10 +667,14 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
                 const scalar k =
                     penaltyFactor_ > 0
                   ? penaltyFactor_/rho[i]
-                  : penaltyScale_*twoMuLambda[i]*deltaCoeffs[i];
+                  : penaltyScale_*twoMuLambda[i]/h[i];
                 const scalar f = k/(k + twoMuLambda[i]*deltaCoeffs[i]);
                 valueFraction()[i] = stick[i] ? f*symmTensor::I : f*sqr(m[i]);
-                refValue()[i] = ((m[i] & D0[i]) - gap[i])*m[i] + stickTarget[i];
+                // a face held active by the hysteresis (gap >= 0) is kept
+                // where it is, not pulled onto the surface: no adhesion
+                refValue()[i] =
+                    ((m[i] & D0[i]) - min(gap[i], scalar(0)))*m[i]
+                  + stickTarget[i];
             }
             else
             {

@@ -193,7 +193,7 @@ check_bad_input()
 # contact half-width and peak pressure are compared with Hertz (plane strain
 # cylinder on a half-space, with the load the run produced):
 #     a = sqrt(4 P' R/(pi E*)),  p0 = 2 P'/(pi a),  E* = E/(1 - nu^2)
-# The half-width counts the active faces (+- half a face, 0.25 mm); the
+# The half-width counts the faces under pressure (+- half a face, 0.25 mm); the
 # block is 20 mm deep, not a half-space: 5% on p0.
 check_partial_contact()
 {
@@ -212,7 +212,7 @@ check_partial_contact()
         local iters line
         iters=$(grep -c 'Solving for Dx' log.$scheme)
         line=$(awk -v iters=$iters -v scheme=$scheme 'NR > 1 {
-                if ($12 > 0.5) { n++; F += -$10*$13 }
+                if ($8 > 0) { n++; F += -$10*$13 }
                 if ($8 > pmax) pmax = $8
             }
             END {
