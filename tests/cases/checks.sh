@@ -292,3 +292,25 @@ check_nagata_surface()
         exit !(d > 0.98*s && d < 1.02*s)
     }'
 }
+
+# A moving tool drags (issue 3): the same block, its top held, the rigid
+# plane moving along +x at 2e-4 m per step through surfaceMotion
+# (linearMotion): the surface is not rebuilt, friction pulls the block's
+# bottom along +x at |Ft|/Fn = mu.
+check_moving_tool()
+{
+    sed -i "s/DRAG/0/" 0/D
+    foamDictionary -entry boundaryField.bottom.surfaceMotion \
+        -set "{ solidBodyMotionFunction linearMotion; velocity (2e-4 0 0); }" 0/D > /dev/null
+    blockMesh > log.blockMesh 2>&1 && solidDisplacementFoam > log.solidDisplacementFoam 2>&1 \
+        || { tail -n 20 log.solidDisplacementFoam; return 1; }
+    [ "$(grep -c 'nagataContact: surface plane.stl' log.solidDisplacementFoam)" = 1 ] \
+        || { echo "FAIL: the surface was built more than once"; return 1; }
+    awk -v mu=0.3 '!/^#/ { n++; fx[n] = $8; fn[n] = sqrt($5^2 + $6^2) }
+        END {
+            bad = 0
+            for (i = n - 2; i <= n; i++) if (!(fx[i] > 0) || fx[i]/fn[i] < 0.99*mu || fx[i]/fn[i] > 1.01*mu) bad = 1
+            printf "tool moving +x: Ftx/Fn = %.5f %.5f %.5f on the last steps (mu %.1f), surface built once\n", fx[n-2]/fn[n-2], fx[n-1]/fn[n-1], fx[n]/fn[n], mu
+            exit bad
+        }' postProcessing/contact/0/bottom.dat
+}
