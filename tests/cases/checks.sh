@@ -314,3 +314,41 @@ check_moving_tool()
             exit bad
         }' postProcessing/contact/0/bottom.dat
 }
+
+# Exact restart (issues 3, 5): the sliding block run to the end, and again
+# stopped at t = 3 (written) and restarted from there: the contact forces
+# and D at t = 6 agree to 1e-10 relative, and the outer iterations add up.
+# The friction history lives in D's boundary entries, so nothing is lost.
+check_restart()
+{
+    sed -i "s/DRAG/1e-3/" 0/D
+    foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || return 1
+    mkdir full && cp -r 0 constant system full/
+    (cd full && solidDisplacementFoam > log.solidDisplacementFoam 2>&1) || return 1
+    foamDictionary -entry endTime -set 3 system/controlDict > /dev/null
+    solidDisplacementFoam > log.first 2>&1 || return 1
+    foamDictionary -entry endTime -set 6 system/controlDict > /dev/null
+    foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+    solidDisplacementFoam > log.second 2>&1 || return 1
+    local a b c
+    a=$(grep -c 'Solving for Dx' full/log.solidDisplacementFoam)
+    b=$(grep -c 'Solving for Dx' log.first)
+    c=$(grep -c 'Solving for Dx' log.second)
+    # forces: the last rows; D: every number of the internal field at t = 6
+    paste -d' ' <(tail -n 1 full/postProcessing/contact/0/bottom.dat) \
+        <(tail -n 1 postProcessing/contact/3/bottom.dat) > forces.txt
+    paste -d' ' <(foamDictionary -entry internalField -value full/6/D | tr '()' '  ' | tr ' ' '\n' | grep -E '^-?[0-9]') \
+        <(foamDictionary -entry internalField -value 6/D | tr '()' '  ' | tr ' ' '\n' | grep -E '^-?[0-9]') > D.txt
+    awk -v a=$a -v b=$b -v c=$c 'FNR == NR {
+            for (i = 2; i <= 10; i++) { x = $i; y = $(i + 17); s = (x > 0 ? x : -x); if (s > fmax) fmax = s;
+                d = x - y; if (d < 0) d = -d; if (d > fdiff) fdiff = d }
+            next
+        }
+        { x = $1; y = $2; s = (x > 0 ? x : -x); if (s > dmax) dmax = s
+          d = x - y; if (d < 0) d = -d; if (d > ddiff) ddiff = d; n++ }
+        END {
+            printf "restart at t = 3: forces differ by %.2e relative, D by %.2e relative (%d values); outer iterations %d = %d + %d\n", fdiff/fmax, ddiff/dmax, n, a, b, c
+            exit !(fdiff <= 1e-10*fmax && ddiff <= 1e-10*dmax && n > 0 && a == b + c)
+        }' forces.txt D.txt
+}
