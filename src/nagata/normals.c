@@ -61,6 +61,20 @@ static double corner_angle(const ng_surface *s, size_t t, int k)
     return atan2(ng_norm(x), ng_dot(e1, e2));
 }
 
+/* Max's weight (J. Graphics Tools 4(2), 1999) of corner k of triangle t:
+ * (e1 x e2)/(|e1|^2 |e2|^2) = sin(alpha)/(|e1||e2|) times the unit face
+ * normal; exact when the neighbours lie on a sphere through the point. */
+static double max_weight(const ng_surface *s, size_t t, int k)
+{
+    const ng_index *v = s->tris + 3*t;
+    const double *p = s->points + 3*v[k];
+    double e1[3], e2[3], x[3];
+    ng_sub(s->points + 3*v[(k + 1)%3], p, e1);
+    ng_sub(s->points + 3*v[(k + 2)%3], p, e2);
+    ng_cross(e1, e2, x);
+    return ng_norm(x)/(ng_dot(e1, e1)*ng_dot(e2, e2));
+}
+
 static ng_status supplied_normals(ng_surface *s, const double *supplied, long *bad)
 {
     for (size_t i = 0; i < s->n_points; ++i)
@@ -337,6 +351,10 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *b
                 else if (cfg->normals == NG_NORMALS_AREA)
                 {
                     w = fn[4*t + 3];
+                }
+                else if (cfg->normals == NG_NORMALS_MAX)
+                {
+                    w = max_weight(s, t, k);
                 }
                 ng_axpy(n, w, fn + 4*t, n);
             }

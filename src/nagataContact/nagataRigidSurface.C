@@ -106,10 +106,9 @@ ng_surface_config Foam::nagataRigidSurface::readConfig(const dictionary& dict)
     (
         readChoice(dict, "surfaceModel", wordList({"nagata", "flat"}), 0)
     );
-    cfg.normals = ng_normal_weighting
-    (
-        readChoice(dict, "pointNormals", wordList({"angle", "equal", "area"}), 0)
-    );
+    const label normals =
+        readChoice(dict, "pointNormals", wordList({"angle", "equal", "area", "max"}), 0);
+    cfg.normals = normals == 3 ? NG_NORMALS_MAX : ng_normal_weighting(normals);
     cfg.feature_angle = readScalar(dict, "featureAngle", 60, 0, 180);
     cfg.flip_normals = dict.getOrDefault<bool>("flipNormals", false);
     return cfg;

@@ -261,9 +261,40 @@ static void test_box_contains_patch(void **state)
     ng_shape_free(&m);
 }
 
+static void test_max_normals_exact_on_sphere(void **state)
+{
+    (void)state;
+    /* Max's weights give the exact normal at a point whose neighbours lie on
+     * a sphere through it; angle weights do not on the irregular icosphere */
+    ng_shape m = ng_shape_sphere(3, 2.0);
+    double worst[2] = {0, 0};
+    ng_normal_weighting kinds[2] = {NG_NORMALS_MAX, NG_NORMALS_ANGLE};
+    for (int w = 0; w < 2; ++w)
+    {
+        ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[w]);
+        for (size_t t = 0; t < m.n_triangles; ++t)
+        {
+            for (int k = 0; k < 3; ++k)
+            {
+                double n[3];
+                ng_surface_corner_normal(s, (ng_index)t, k, n);
+                const double *e = m.normals + 3*m.triangles[3*t + k];
+                double d[3] = {n[0] - e[0], n[1] - e[1], n[2] - e[2]};
+                worst[w] = fmax(worst[w], norm3(d));
+            }
+        }
+        ng_surface_destroy(s);
+    }
+    REPORT("sphere normals: Max weights off by %.2e, angle weights by %.2e", worst[0], worst[1]);
+    assert_true(worst[0] < 1e-12);
+    assert_true(worst[1] > 1e-4);
+    ng_shape_free(&m);
+}
+
 int run_patch_tests(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_max_normals_exact_on_sphere),
         cmocka_unit_test(test_vertices_and_normals_sphere),
         cmocka_unit_test(test_planar_patch_is_flat),
         cmocka_unit_test(test_circular_arc),

@@ -41,7 +41,8 @@ typedef enum ng_normal_weighting
     NG_NORMALS_ANGLE = 0,   /* face normals weighted by the corner angle (default) */
     NG_NORMALS_EQUAL,       /* mean of the unit face normals (the paper) */
     NG_NORMALS_AREA,        /* face normals weighted by the face area */
-    NG_NORMALS_SUPPLIED     /* the caller's point normals, no crease splitting */
+    NG_NORMALS_SUPPLIED,    /* the caller's point normals, no crease splitting */
+    NG_NORMALS_MAX          /* Max's weights sin(a)/(|e1||e2|): exact on spheres */
 } ng_normal_weighting;
 
 typedef enum ng_crease_edges
