@@ -182,16 +182,7 @@ bool Foam::functionObjects::nagataContactForces::execute()
                 D.boundaryField()[patchIDs_[i]]
             );
         nagataContactFvPatchVectorField::summary s = bc.contactSummary();
-        reduce(s.normalForce, sumOp<vector>());
-        reduce(s.tangentialForce, sumOp<vector>());
-        reduce(s.area, sumOp<scalar>());
-        reduce(s.maxPenetration, maxOp<scalar>());
-        reduce(s.activePoints, sumOp<label>());
-        reduce(s.points, sumOp<label>());
-        reduce(s.newtonSum, sumOp<label>());
-        reduce(s.newtonMax, maxOp<label>());
-        reduce(s.projected, sumOp<label>());
-        reduce(s.failed, sumOp<label>());
+        s.reduce();
         if (Pstream::master())
         {
             const vector F(s.normalForce + s.tangentialForce);

@@ -28,6 +28,23 @@ const char* const settingKeys[] =
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::nagataContactFvPatchVectorField::summary::reduce()
+{
+    Foam::reduce(normalForce, sumOp<vector>());
+    Foam::reduce(tangentialForce, sumOp<vector>());
+    Foam::reduce(area, sumOp<scalar>());
+    Foam::reduce(maxPenetration, maxOp<scalar>());
+    Foam::reduce(activePoints, sumOp<label>());
+    Foam::reduce(points, sumOp<label>());
+    Foam::reduce(newtonSum, sumOp<label>());
+    Foam::reduce(newtonMax, maxOp<label>());
+    Foam::reduce(projected, sumOp<label>());
+    Foam::reduce(failed, sumOp<label>());
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
@@ -194,16 +211,7 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
     if (timeIndex_ >= 0)
     {
         summary s = summary_;
-        reduce(s.normalForce, sumOp<vector>());
-        reduce(s.tangentialForce, sumOp<vector>());
-        reduce(s.area, sumOp<scalar>());
-        reduce(s.maxPenetration, maxOp<scalar>());
-        reduce(s.activePoints, sumOp<label>());
-        reduce(s.points, sumOp<label>());
-        reduce(s.newtonSum, sumOp<label>());
-        reduce(s.newtonMax, maxOp<label>());
-        reduce(s.projected, sumOp<label>());
-        reduce(s.failed, sumOp<label>());
+        s.reduce();
         Info<< "nagataContact " << patch().name() << ": active "
             << s.activePoints << "/" << s.points
             << ", max penetration " << s.maxPenetration

@@ -120,6 +120,9 @@ public:
         label newtonMax = 0;
         label projected = 0;
         label failed = 0;
+
+        //- Sum (max for the maxima) over processors
+        void reduce();
     };
 
 

@@ -8,22 +8,6 @@
 
 #include "tests.h"
 
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
-}
-
-static double norm3(const double a[3])
-{
-    return sqrt(dot3(a, a));
-}
-
-static double dist3(const double a[3], const double b[3])
-{
-    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-    return norm3(d);
-}
-
 /* For every patch: x at the corners equals the vertices, and x_eta, x_zeta
  * are orthogonal to the corner normal at each corner (patch normal = vertex
  * normal).  Returns the worst |tangent.n|/|tangent|. */

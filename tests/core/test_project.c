@@ -14,16 +14,6 @@
 
 #include "tests.h"
 
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
-}
-
-static double norm3(const double a[3])
-{
-    return sqrt(dot3(a, a));
-}
-
 typedef double (*exact_gap)(const double p[3], double radius);
 
 static double sphere_gap(const double p[3], double r)

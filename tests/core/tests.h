@@ -34,4 +34,20 @@ int run_contact_tests(void);
 
 #define TEST_PI 3.14159265358979323846
 
+static inline double dot3(const double a[3], const double b[3])
+{
+    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
+}
+
+static inline double norm3(const double a[3])
+{
+    return sqrt(dot3(a, a));
+}
+
+static inline double dist3(const double a[3], const double b[3])
+{
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return norm3(d);
+}
+
 #endif
