@@ -18,7 +18,7 @@ Usage
     \table
         Option          | Description                         | Default
         -surfaceModel   | nagata or flat                      | nagata
-        -pointNormals   | angle, equal, area or max           | angle
+        -pointNormals   | angle, equal, area, max or fit      | angle
         -featureAngle   | creases are sharper [deg]           | 60
         -flipNormals    | reverse the normals                 | off
         -refine         | subdivisions per triangle edge      | 4
@@ -46,7 +46,7 @@ int main(int argc, char *argv[])
     argList::noFunctionObjects();
     argList::addArgument("surfaceFile");
     argList::addOption("surfaceModel", "word", "nagata (default) or flat");
-    argList::addOption("pointNormals", "word", "angle (default), equal, area or max");
+    argList::addOption("pointNormals", "word", "angle (default), equal, area, max or fit");
     argList::addOption("featureAngle", "deg", "crease angle (default 60)");
     argList::addBoolOption("flipNormals", "reverse the side the gap is positive on");
     argList::addOption("refine", "n", "subdivisions per triangle edge (default 4)");

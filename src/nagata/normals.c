@@ -224,6 +224,105 @@ static void boundary_sweep(const ng_surface *s, const size_t *start,
     }
 }
 
+/*
+ * Normal from a quadratic fit (the osculating paraboloid): in the frame of
+ * the weighted normal n0 at point v, the group's neighbours q are fitted by
+ * h = a u^2 + b u w + c w^2 + d u + e w (u, w their tangent coordinates, h
+ * their height along n0, weights 1/|q - v|^2) and the normal is that of the
+ * fitted surface at v, (-d, -e, 1).  A weighted mean of face normals is
+ * only first-order accurate on irregular triangulations (it sees the
+ * triangles, not the surface); the fit is exact for quadrics through v and
+ * second-order in general.  Needs five neighbours: fewer (open boundaries)
+ * keep n0.
+ */
+static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
+                       size_t first, size_t m, const ng_index *parent,
+                       ng_index root, double n[3])
+{
+    double t1[3], t2[3], A[5][6] = {{0}};
+    tangent_basis(n, t1, t2);
+    ng_index seen[64];
+    int n_seen = 0;
+    for (size_t j = 0; j < m; ++j)
+    {
+        if (parent[j] != root)
+        {
+            continue;
+        }
+        size_t t = entries[first + j]/3;
+        int k = (int)(entries[first + j]%3);
+        for (int o = 1; o <= 2; ++o)
+        {
+            ng_index q = s->tris[3*t + (k + o)%3];
+            int dup = 0;
+            for (int i = 0; i < n_seen; ++i)
+            {
+                dup |= seen[i] == q;
+            }
+            if (dup || n_seen == 64)
+            {
+                continue;
+            }
+            seen[n_seen++] = q;
+            double d[3];
+            ng_sub(s->points + 3*q, s->points + 3*v, d);
+            double u = ng_dot(d, t1), w = ng_dot(d, t2), h = ng_dot(d, n);
+            double wt = 1/ng_dot(d, d);
+            double row[6] = {u*u, u*w, w*w, u, w, h};
+            for (int r = 0; r < 5; ++r)
+            {
+                for (int c = 0; c < 6; ++c)
+                {
+                    A[r][c] += wt*row[r]*row[c];
+                }
+            }
+        }
+    }
+    if (n_seen < 5)
+    {
+        return;
+    }
+    /* Gaussian elimination with partial pivoting on the 5x5 normal equations */
+    for (int c = 0; c < 5; ++c)
+    {
+        int piv = c;
+        for (int r = c + 1; r < 5; ++r)
+        {
+            if (fabs(A[r][c]) > fabs(A[piv][c])) piv = r;
+        }
+        if (!(fabs(A[piv][c]) > 1e-12*(fabs(A[0][0]) + fabs(A[2][2]) + fabs(A[3][3]))))
+        {
+            return; /* neighbours on a line or a conic: keep n0 */
+        }
+        for (int k = 0; k < 6; ++k)
+        {
+            double tmp = A[c][k]; A[c][k] = A[piv][k]; A[piv][k] = tmp;
+        }
+        for (int r = c + 1; r < 5; ++r)
+        {
+            double f = A[r][c]/A[c][c];
+            for (int k = c; k < 6; ++k) A[r][k] -= f*A[c][k];
+        }
+    }
+    double x[5];
+    for (int r = 4; r >= 0; --r)
+    {
+        double sum = A[r][5];
+        for (int k = r + 1; k < 5; ++k) sum -= A[r][k]*x[k];
+        x[r] = sum/A[r][r];
+    }
+    double fitted[3];
+    for (int i = 0; i < 3; ++i)
+    {
+        fitted[i] = n[i] - x[3]*t1[i] - x[4]*t2[i];
+    }
+    /* a fit tilting the normal by more than 30 degrees is not trusted */
+    if (ng_normalise(fitted) > 0 && ng_dot(fitted, n) > 0.866)
+    {
+        memcpy(n, fitted, 3*sizeof *n);
+    }
+}
+
 ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *bad)
 {
     size_t nt = s->n_tris, np = s->n_points, nh = 3*nt;
@@ -344,7 +443,7 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *b
                 size_t t = entries[first + j]/3;
                 int k = (int)(entries[first + j]%3);
                 double w = 1;
-                if (cfg->normals == NG_NORMALS_ANGLE)
+                if (cfg->normals == NG_NORMALS_ANGLE || cfg->normals == NG_NORMALS_FIT)
                 {
                     w = corner_angle(s, t, k);
                 }
@@ -359,6 +458,10 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *b
                 ng_axpy(n, w, fn + 4*t, n);
             }
             int degenerate = !(ng_normalise(n) > 0);
+            if (!degenerate && cfg->normals == NG_NORMALS_FIT)
+            {
+                fit_normal(s, v, entries, first, m, parent, (ng_index)i, n);
+            }
             for (size_t j = 0; j < m; ++j)
             {
                 if (parent[j] == (ng_index)i)

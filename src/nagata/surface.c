@@ -26,7 +26,7 @@ ng_surface_config ng_surface_config_default(void)
 static int config_is_valid(const ng_surface_config *c)
 {
     return c->model >= NG_MODEL_NAGATA && c->model <= NG_MODEL_FLAT
-        && c->normals >= NG_NORMALS_ANGLE && c->normals <= NG_NORMALS_MAX
+        && c->normals >= NG_NORMALS_ANGLE && c->normals <= NG_NORMALS_FIT
         && c->boundary >= NG_BOUNDARY_EXTRAPOLATE && c->boundary <= NG_BOUNDARY_ONE_SIDED
         && c->crease_edges >= NG_CREASE_STRAIGHT && c->crease_edges <= NG_CREASE_TANGENT
         && c->feature_angle >= 0 && c->feature_angle <= 180

@@ -49,7 +49,7 @@ Usage
         Property         | Description                              | Required | Default
         surface          | file in constant/triSurface              | yes      |
         surfaceModel     | nagata or flat                           | no       | nagata
-        pointNormals     | angle, equal, area or max (Max 1999)     | no       | angle
+        pointNormals     | angle, equal, area, max (Max 1999) or fit | no      | angle
         featureAngle     | [deg] creases are sharper, in [0,180]    | no       | 60
         flipNormals      | gap positive on the side normals face unless true | no | false
         penaltyScale     | k = penaltyScale (2mu+lambda)/h, > 0     | no       | 10

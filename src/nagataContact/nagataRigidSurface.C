@@ -106,9 +106,17 @@ ng_surface_config Foam::nagataRigidSurface::readConfig(const dictionary& dict)
     (
         readChoice(dict, "surfaceModel", wordList({"nagata", "flat"}), 0)
     );
-    const label normals =
-        readChoice(dict, "pointNormals", wordList({"angle", "equal", "area", "max"}), 0);
-    cfg.normals = normals == 3 ? NG_NORMALS_MAX : ng_normal_weighting(normals);
+    const ng_normal_weighting normals[] =
+        {NG_NORMALS_ANGLE, NG_NORMALS_EQUAL, NG_NORMALS_AREA, NG_NORMALS_MAX,
+         NG_NORMALS_FIT};
+    cfg.normals = normals
+    [
+        readChoice
+        (
+            dict, "pointNormals",
+            wordList({"angle", "equal", "area", "max", "fit"}), 0
+        )
+    ];
     cfg.feature_angle = readScalar(dict, "featureAngle", 60, 0, 180);
     cfg.flip_normals = dict.getOrDefault<bool>("flipNormals", false);
     return cfg;

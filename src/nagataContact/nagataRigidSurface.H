@@ -22,7 +22,7 @@ Usage
         Property     | Description                               | Required | Default
         surface      | file in constant/triSurface               | yes      |
         surfaceModel | nagata or flat                            | no       | nagata
-        pointNormals | angle, equal (the paper), area or max weights | no  | angle
+        pointNormals | angle, equal (the paper), area, max or fit | no     | angle
         featureAngle | [deg] sharper edges are creases, [0,180]  | no       | 60
         flipNormals  | reverse the side the gap is positive on   | no       | false
     \endtable

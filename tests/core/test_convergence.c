@@ -136,9 +136,37 @@ static void test_cylinder_convergence(void **state)
     check_study(&st);
 }
 
+static void test_fit_normals(void **state)
+{
+    (void)state;
+    /* normals from a quadratic fit of the neighbours: on the irregular
+     * icosphere, where weighted normals leave Nagata at order 2, the fit
+     * restores a higher order and a much smaller error */
+    double h[4], angle[4], fit[4];
+    for (int l = 0; l < 4; ++l)
+    {
+        ng_shape m = ng_shape_sphere(l + 2, 1.0);
+        ng_surface *a = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+        ng_surface *f = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_FIT);
+        h[l] = ng_surface_length_scale(a);
+        angle[l] = max_error(a, sphere_error, 1.0);
+        fit[l] = max_error(f, sphere_error, 1.0);
+        REPORT("sphere level %d: %zu triangles, error/R angle normals %.3e, fitted normals %.3e",
+               l + 1, m.n_triangles, angle[l], fit[l]);
+        ng_surface_destroy(a);
+        ng_surface_destroy(f);
+        ng_shape_free(&m);
+    }
+    double order = slope(h, fit, 2, 3);
+    REPORT("sphere, fitted normals: order %.2f (angle normals %.2f)", order, slope(h, angle, 2, 3));
+    assert_true(order >= 2.8);
+    assert_true(fit[3]*5 <= angle[3]);
+}
+
 int run_convergence_tests(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fit_normals),
         cmocka_unit_test(test_sphere_convergence),
         cmocka_unit_test(test_cylinder_convergence),
     };

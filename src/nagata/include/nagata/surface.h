@@ -42,7 +42,10 @@ typedef enum ng_normal_weighting
     NG_NORMALS_EQUAL,       /* mean of the unit face normals (the paper) */
     NG_NORMALS_AREA,        /* face normals weighted by the face area */
     NG_NORMALS_SUPPLIED,    /* the caller's point normals, no crease splitting */
-    NG_NORMALS_MAX          /* Max's weights sin(a)/(|e1||e2|): exact on spheres */
+    NG_NORMALS_MAX,         /* Max's weights sin(a)/(|e1||e2|): exact on spheres */
+    NG_NORMALS_FIT          /* quadratic fit of the neighbours, from angle
+                               weights (normals.c): order 4 on irregular
+                               meshes where weighted means give order 2 */
 } ng_normal_weighting;
 
 typedef enum ng_crease_edges
