@@ -50,13 +50,20 @@ static void face_normal(const ng_surface *s, size_t t, double n[3], double *area
     *area2 = ng_normalise(n);
 }
 
-static double corner_angle(const ng_surface *s, size_t t, int k)
+/* The two edges leaving corner k of triangle t. */
+static void corner_edges(const ng_surface *s, size_t t, int k, double e1[3],
+                         double e2[3])
 {
     const ng_index *v = s->tris + 3*t;
     const double *p = s->points + 3*v[k];
-    double e1[3], e2[3], x[3];
     ng_sub(s->points + 3*v[(k + 1)%3], p, e1);
     ng_sub(s->points + 3*v[(k + 2)%3], p, e2);
+}
+
+static double corner_angle(const ng_surface *s, size_t t, int k)
+{
+    double e1[3], e2[3], x[3];
+    corner_edges(s, t, k, e1, e2);
     ng_cross(e1, e2, x);
     return atan2(ng_norm(x), ng_dot(e1, e2));
 }
@@ -66,11 +73,8 @@ static double corner_angle(const ng_surface *s, size_t t, int k)
  * normal; exact when the neighbours lie on a sphere through the point. */
 static double max_weight(const ng_surface *s, size_t t, int k)
 {
-    const ng_index *v = s->tris + 3*t;
-    const double *p = s->points + 3*v[k];
     double e1[3], e2[3], x[3];
-    ng_sub(s->points + 3*v[(k + 1)%3], p, e1);
-    ng_sub(s->points + 3*v[(k + 2)%3], p, e2);
+    corner_edges(s, t, k, e1, e2);
     ng_cross(e1, e2, x);
     return ng_norm(x)/(ng_dot(e1, e1)*ng_dot(e2, e2));
 }
