@@ -352,3 +352,25 @@ check_restart()
             exit !(fdiff <= 1e-10*fmax && ddiff <= 1e-10*dmax && n > 0 && a == b + c)
         }' forces.txt D.txt
 }
+
+# The core's unit tests again under AddressSanitizer (with leak detection)
+# and UndefinedBehaviorSanitizer (issue 5): built straight with gcc, every
+# test must pass and the sanitizers report nothing.
+check_core_sanitizers()
+{
+    gcc -std=c11 -g -O1 -fsanitize=address,undefined -fno-omit-frame-pointer \
+        -fno-sanitize-recover=undefined \
+        -I"$top/src/nagata/include" -I"$top/src/nagataShapes/include" \
+        "$top"/src/nagata/*.c "$top/src/nagataShapes/shapes.c" "$top"/tests/core/*.c \
+        -lcmocka -lm -o coreTests > log.build 2>&1 || { tail -n 20 log.build; return 1; }
+    ASAN_OPTIONS=detect_leaks=1 CMOCKA_MESSAGE_OUTPUT=TAP ./coreTests > core.tap 2>&1
+    local status=$? ok bad
+    ok=$(grep -c '^ok ' core.tap)
+    bad=$(grep -c '^not ok ' core.tap)
+    if [ "$status" != 0 ] || [ "$bad" != 0 ] || grep -qE 'runtime error|AddressSanitizer|LeakSanitizer' core.tap
+    then
+        grep -E -A5 'runtime error|AddressSanitizer|LeakSanitizer|^not ok' core.tap | head -n 30
+        return 1
+    fi
+    echo "ASan + UBSan: $ok core tests pass, no reports"
+}
