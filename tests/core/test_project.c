@@ -315,9 +315,57 @@ static void test_radius_and_warm_start(void **state)
     ng_shape_free(&m);
 }
 
+static void test_scale_invariance(void **state)
+{
+    (void)state;
+    /* the same sphere and points scaled by 1e-6 and 1e6, and translated by
+     * 1e6: gaps relative to the size agree (tolerances are relative); the
+     * translated one within the round-off of coordinates of 1e6 */
+    ng_shape m = ng_shape_sphere(3, 1.0);
+    ng_surface *ref = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    const double scales[3] = {1e-6, 1e6, 1}, shifts[3] = {0, 0, 1e6};
+    double worst[3] = {0, 0, 0};
+    int iters_ref = 0, iters[3] = {0, 0, 0};
+    for (int c = 0; c < 3; ++c)
+    {
+        ng_shape g = ng_shape_sphere(3, 1.0);
+        for (size_t i = 0; i < 3*g.n_points; ++i)
+        {
+            g.points[i] = g.points[i]*scales[c] + shifts[c];
+        }
+        ng_surface *s = test_build(&g, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+        unsigned long long rng = 31;
+        for (int i = 0; i < 2000; ++i)
+        {
+            double p[3], q[3];
+            sample_near_sphere(&rng, p);
+            for (int k = 0; k < 3; ++k)
+            {
+                q[k] = p[k]*scales[c] + shifts[c];
+            }
+            ng_projection a, b;
+            assert_int_equal(ng_project_point(ref, p, 0.3, -1, NULL, &a), NG_OK);
+            assert_int_equal(ng_project_point(s, q, 0.3*scales[c], -1, NULL, &b), NG_OK);
+            worst[c] = fmax(worst[c], fabs(b.gap/scales[c] - a.gap));
+            iters[c] += b.iterations;
+            if (c == 0) iters_ref += a.iterations;
+        }
+        ng_surface_destroy(s);
+        ng_shape_free(&g);
+    }
+    REPORT("scale invariance: |gap/scale - gap| up to %.2e (x1e-6), %.2e (x1e6), "
+           "%.2e (+1e6); Newton iterations %d, %d, %d against %d",
+           worst[0], worst[1], worst[2], iters[0], iters[1], iters[2], iters_ref);
+    assert_true(worst[0] < 1e-12 && worst[1] < 1e-12);
+    assert_true(worst[2] < 1e-8);
+    ng_surface_destroy(ref);
+    ng_shape_free(&m);
+}
+
 int run_project_tests(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_scale_invariance),
         cmocka_unit_test(test_project_sphere),
         cmocka_unit_test(test_project_cylinder),
         cmocka_unit_test(test_flat_projection_is_exact),
