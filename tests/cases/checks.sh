@@ -374,3 +374,19 @@ check_core_sanitizers()
     fi
     echo "ASan + UBSan: $ok core tests pass, no reports"
 }
+
+# Fuzzing (issue 5): tests/fuzz/fuzz_core.c (libFuzzer, clang from Debian,
+# with ASan and UBSan) builds surfaces from arbitrary doubles and
+# connectivity and projects arbitrary points for 60 s: no crash, no
+# sanitizer report, no non-finite projection.  Longer by hand:
+#     ./fuzz_core -max_total_time=3600 corpus
+check_fuzz()
+{
+    clang -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+        -I"$top/src/nagata/include" "$top/tests/fuzz/fuzz_core.c" "$top"/src/nagata/*.c \
+        -lm -o fuzz_core > log.build 2>&1 || { tail -n 20 log.build; return 1; }
+    mkdir -p corpus
+    ./fuzz_core -max_total_time=60 -print_final_stats=1 corpus > log.fuzz 2>&1 \
+        || { grep -E -A10 'ERROR|runtime error|deadly signal' log.fuzz | head -n 30; return 1; }
+    echo "fuzzed 60 s: $(sed -n 's/^stat::number_of_executed_units: *//p' log.fuzz) executions, no failure"
+}
