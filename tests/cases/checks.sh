@@ -390,3 +390,21 @@ check_fuzz()
         || { grep -E -A10 'ERROR|runtime error|deadly signal' log.fuzz | head -n 30; return 1; }
     echo "fuzzed 60 s: $(sed -n 's/^stat::number_of_executed_units: *//p' log.fuzz) executions, no failure"
 }
+
+# valgrind (issue 5): the partial-contact case with friction for 5 outer
+# iterations under memcheck: no error, nothing definitely lost.
+check_valgrind()
+{
+    mkdir -p constant/triSurface
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
+        -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    foamDictionary -entry stressAnalysis.nCorrectors -set 5 system/fvSolution > /dev/null
+    foamDictionary -entry boundaryField.top.frictionCoeff -set 0.2 0/D > /dev/null
+    valgrind --error-exitcode=3 --errors-for-leak-kinds=definite --leak-check=full \
+        solidDisplacementFoam > log.valgrind 2>&1
+    local status=$?
+    grep -E 'ERROR SUMMARY|definitely lost' log.valgrind | sed 's/^==[0-9]*== *//'
+    [ "$status" = 0 ] || { grep -E -A8 'Invalid|uninitialised|definitely lost in' log.valgrind | head -n 30; return 1; }
+    echo "valgrind: $(sed -n 's/.*ERROR SUMMARY: \([0-9]*\) errors.*/\1/p' log.valgrind) errors, nothing definitely lost"
+}
