@@ -467,7 +467,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             << "nagataContact on patch " << patch().name() << " of field "
             << internalField().name() << " needs mechanicalProperties, rho, E,"
             << " nu and sigmaD, which this solver does not provide: use"
-            << " solidDisplacementFoam or solidEquilibriumDisplacementFoam"
+            << " solidDisplacementFoam"
             << exit(FatalError);
     }
     const dictionary& mechanicalProperties =
@@ -512,17 +512,18 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
 
     // Gaps
     const vectorField D0(*this);
-    scalar radius = searchRadius_;
-    if (radius <= 0)
+    if (searchRadius_ <= 0)
     {
+        // automatic, once: 5 face sizes (undeformed) or 2 surface edges
         scalar faceSize = 0;
         const pointField& pts = patch().patch().localPoints();
         for (const face& f : patch().patch().localFaces())
         {
             faceSize = max(faceSize, boundBox(pts, f, false).mag());
         }
-        radius = max(5*faceSize, 2*surface().lengthScale());
+        searchRadius_ = max(5*faceSize, 2*surface().lengthScale());
     }
+    const scalar radius = searchRadius_;
     scalarField gap(size(), radius);
     vectorField m(size(), Zero);
     vectorField pos(position_);

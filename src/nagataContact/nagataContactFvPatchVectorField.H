@@ -10,7 +10,9 @@ Group
 Description
     Contact of the patch with a rigid tool whose surface is a triangulated
     file, smoothed by Nagata patches (or flat), for the displacement D of
-    solidDisplacementFoam and solidEquilibriumDisplacementFoam.
+    solidDisplacementFoam, 2D and 3D.  (solidEquilibriumDisplacementFoam
+    solves for a correction Dcorr with its own boundary conditions: it would
+    need a Dcorr variant of this condition, which does not exist yet.)
 
     On every outer iteration: the deformed patch points (face centres, or
     patch points with evaluateAt points) are mapped into the tool's own frame
