@@ -11,6 +11,16 @@ csv_field()
         $1 == v { print $col[c] }' "$1"
 }
 
+# make_indenter: constant/triSurface/indenter.stl of tests/cases/partialContact,
+# a rigid cylinder R = 50 mm (40 facets over 250-290 degrees) whose bottom is
+# 0.1 mm below y = 0
+make_indenter()
+{
+    mkdir -p constant/triSurface
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
+        -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+}
+
 # within value lo hi: lo <= value <= hi
 within()
 {
@@ -168,8 +178,7 @@ check_bad_input()
     # inverted normals: the indenter of partialContact without flipNormals
     cd .. && cp -r "$top/tests/cases/partialContact" flipped && cd flipped
     mkdir -p constant/triSurface
-    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
-        -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    make_indenter
     foamDictionary -entry boundaryField.top.flipNormals -set false 0/D > /dev/null
     foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
     blockMesh > log.blockMesh 2>&1
@@ -199,8 +208,7 @@ check_partial_contact()
 {
     local scheme ok=0 summary=""
     mkdir -p constant/triSurface
-    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
-        -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    make_indenter
     blockMesh > log.blockMesh 2>&1 || return 1
     cp 0/D D.orig
     for scheme in implicit
@@ -396,8 +404,7 @@ check_fuzz()
 check_valgrind()
 {
     mkdir -p constant/triSurface
-    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
-        -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    make_indenter
     blockMesh > log.blockMesh 2>&1 || return 1
     foamDictionary -entry stressAnalysis.nCorrectors -set 5 system/fvSolution > /dev/null
     foamDictionary -entry boundaryField.top.frictionCoeff -set 0.2 0/D > /dev/null

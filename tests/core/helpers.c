@@ -20,3 +20,32 @@ ng_surface *test_build(const ng_shape *m, ng_surface_model model,
     return s;
 }
 
+
+double test_sphere_gap(const double x[3], double r)
+{
+    return sqrt(x[0]*x[0] + x[1]*x[1] + x[2]*x[2]) - r;
+}
+
+double test_cylinder_gap(const double x[3], double r)
+{
+    return sqrt(x[0]*x[0] + x[1]*x[1]) - r;
+}
+
+double test_max_error(const ng_surface *s, double (*gap)(const double[3], double),
+                      double r, int n)
+{
+    double worst = 0;
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        for (int i = 0; i <= n; ++i)
+        {
+            for (int j = 0; j <= i; ++j)
+            {
+                double x[3];
+                ng_patch_point(s, (ng_index)t, (double)i/n, (double)j/n, x);
+                worst = fmax(worst, fabs(gap(x, r)));
+            }
+        }
+    }
+    return worst;
+}

@@ -12,33 +12,9 @@
 
 typedef double (*radial_error)(const double x[3], double radius);
 
-static double sphere_error(const double x[3], double r)
-{
-    return fabs(sqrt(x[0]*x[0] + x[1]*x[1] + x[2]*x[2]) - r);
-}
-
-static double cylinder_error(const double x[3], double r)
-{
-    return fabs(sqrt(x[0]*x[0] + x[1]*x[1]) - r);
-}
-
 static double max_error(const ng_surface *s, radial_error err, double radius)
 {
-    const int n = 12;
-    double worst = 0;
-    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
-    {
-        for (int i = 0; i <= n; ++i)
-        {
-            for (int j = 0; j <= i; ++j)
-            {
-                double x[3];
-                ng_patch_point(s, (ng_index)t, (double)i/n, (double)j/n, x);
-                worst = fmax(worst, err(x, radius));
-            }
-        }
-    }
-    return worst;
+    return test_max_error(s, err, radius, 12);
 }
 
 typedef struct study
@@ -124,7 +100,7 @@ static void test_sphere_convergence(void **state)
 {
     (void)state;
     study st = {.levels = 5};
-    run_study("sphere", &st, sphere_level, sphere_error, 1.0);
+    run_study("sphere", &st, sphere_level, test_sphere_gap, 1.0);
     check_study(&st);
 }
 
@@ -132,7 +108,7 @@ static void test_cylinder_convergence(void **state)
 {
     (void)state;
     study st = {.levels = 5};
-    run_study("cylinder", &st, cylinder_level, cylinder_error, 1.0);
+    run_study("cylinder", &st, cylinder_level, test_cylinder_gap, 1.0);
     check_study(&st);
 }
 
@@ -149,8 +125,8 @@ static void test_fit_normals(void **state)
         ng_surface *a = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
         ng_surface *f = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_FIT);
         h[l] = ng_surface_length_scale(a);
-        angle[l] = max_error(a, sphere_error, 1.0);
-        fit[l] = max_error(f, sphere_error, 1.0);
+        angle[l] = max_error(a, test_sphere_gap, 1.0);
+        fit[l] = max_error(f, test_sphere_gap, 1.0);
         REPORT("sphere level %d: %zu triangles, error/R angle normals %.3e, fitted normals %.3e",
                l + 1, m.n_triangles, angle[l], fit[l]);
         ng_surface_destroy(a);

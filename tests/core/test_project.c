@@ -16,33 +16,9 @@
 
 typedef double (*exact_gap)(const double p[3], double radius);
 
-static double sphere_gap(const double p[3], double r)
-{
-    return norm3(p) - r;
-}
-
-static double cylinder_gap(const double p[3], double r)
-{
-    return sqrt(p[0]*p[0] + p[1]*p[1]) - r;
-}
-
 static double interpolation_error(const ng_surface *s, exact_gap gap, double r)
 {
-    const int n = 16;
-    double worst = 0;
-    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
-    {
-        for (int i = 0; i <= n; ++i)
-        {
-            for (int j = 0; j <= i; ++j)
-            {
-                double x[3];
-                ng_patch_point(s, (ng_index)t, (double)i/n, (double)j/n, x);
-                worst = fmax(worst, fabs(gap(x, r)));
-            }
-        }
-    }
-    return worst;
+    return test_max_error(s, gap, r, 16);
 }
 
 /* Smallest distance from p to a 60 x 60 sample of patch t. */
@@ -184,7 +160,7 @@ static void test_project_sphere(void **state)
     for (int k = 0; k < 2; ++k)
     {
         ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[k]);
-        sweep_result res = project_sweep(s, sphere_gap, 1.0, sample_near_sphere, 4000, 400);
+        sweep_result res = project_sweep(s, test_sphere_gap, 1.0, sample_near_sphere, 4000, 400);
         report_and_check(names[k], &res, 1.0);
         ng_surface_destroy(s);
     }
@@ -200,7 +176,7 @@ static void test_project_cylinder(void **state)
     for (int k = 0; k < 2; ++k)
     {
         ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[k]);
-        sweep_result res = project_sweep(s, cylinder_gap, 1.0, sample_near_cylinder, 4000, 400);
+        sweep_result res = project_sweep(s, test_cylinder_gap, 1.0, sample_near_cylinder, 4000, 400);
         report_and_check(names[k], &res, 1.0);
         ng_surface_destroy(s);
     }

@@ -21,6 +21,16 @@
 ng_surface *test_build(const ng_shape *m, ng_surface_model model,
                        ng_normal_weighting normals);
 
+/* Signed distance of x to the exact sphere (about the origin) and cylinder
+ * (about the z axis) of radius r, positive outside. */
+double test_sphere_gap(const double x[3], double r);
+double test_cylinder_gap(const double x[3], double r);
+
+/* Largest |gap| over an n x n sample of every patch of s: the surface's
+ * interpolation error against the exact shape. */
+double test_max_error(const ng_surface *s, double (*gap)(const double[3], double),
+                      double r, int n);
+
 int run_surface_tests(void);
 int run_patch_tests(void);
 int run_convergence_tests(void);
