@@ -54,12 +54,6 @@ int main(int argc, char *argv[])
     argList args(argc, argv, false, false, false);
 
     const fileName file(args[1]);
-    if (!isFile(file))
-    {
-        FatalErrorInFunction
-            << "surface file " << file << " does not exist" << exit(FatalError);
-    }
-
     // The options as the boundary condition's keywords, checked the same way
     string text;
     for (const word key : {"surfaceModel", "pointNormals", "featureAngle"})
@@ -81,15 +75,9 @@ int main(int argc, char *argv[])
             << "option -refine: " << n << " must be at least 1" << exit(FatalError);
     }
 
-    const triSurface tri(file);
+    const triSurface tri(nagataRigidSurface::readFile(file, dict));
     ng_surface_info info;
-    ng_surface* surf = nagataRigidSurface::build(tri, cfg, info);
-    if (!surf)
-    {
-        FatalErrorInFunction
-            << "surface file " << file << ": " << ng_strerror(info.status)
-            << " (item " << info.bad_item << ")" << exit(FatalError);
-    }
+    ng_surface* surf = nagataRigidSurface::build(tri, file, cfg, dict, info);
 
     // Distance between flat and Nagata, and the refined surface
     pointField pts;

@@ -14,6 +14,7 @@ const char *ng_strerror(ng_status status)
         [NG_ERR_UNUSED_POINT] = "point used by no triangle",
         [NG_ERR_NONMANIFOLD] = "edge shared by more than two triangles",
         [NG_ERR_ORIENTATION] = "neighbouring triangles oriented inconsistently",
+        [NG_ERR_DUPLICATE] = "triangle with the same three points as another",
         [NG_ERR_DEGENERATE] = "zero-length supplied normal",
         [NG_ERR_NOMEM] = "out of memory",
         [NG_ERR_MAXITER] = "Newton iteration limit reached",

@@ -20,6 +20,7 @@ ng_surface_config ng_surface_config_default(void)
     c.max_coeff_ratio = 1.0;
     c.max_arc_ratio = 4.0;
     c.zero_area_tol = 1e-12;
+    c.orient_consistently = 0;
     return c;
 }
 
@@ -131,12 +132,86 @@ static ng_status validate_usage(const ng_surface_input *in, long *bad)
 }
 
 /*
+ * Two triangles with the same three points (in any order), found by
+ * bucketing the triangles by their smallest point and comparing sorted
+ * triples within a bucket.  Runs after validate_usage: indices are valid.
+ */
+static void sorted_triple(const ng_index *t, ng_index out[3])
+{
+    ng_index a = t[0], b = t[1], c = t[2], x;
+    if (a > b) { x = a; a = b; b = x; }
+    if (b > c) { x = b; b = c; c = x; }
+    if (a > b) { x = a; a = b; b = x; }
+    out[0] = a;
+    out[1] = b;
+    out[2] = c;
+}
+
+static ng_status validate_distinct(const ng_surface_input *in, long *bad, long *other)
+{
+    size_t nt = in->n_triangles, np = in->n_points;
+    size_t *start = calloc(np + 1, sizeof *start);
+    size_t *bucket = malloc(nt*sizeof *bucket);
+    ng_status st = NG_OK;
+    if (!start || !bucket)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+    for (size_t t = 0; t < nt; ++t)
+    {
+        ng_index key[3];
+        sorted_triple(in->triangles + 3*t, key);
+        start[key[0] + 1]++;
+    }
+    for (size_t i = 0; i < np; ++i)
+    {
+        start[i + 1] += start[i];
+    }
+    for (size_t t = 0; t < nt; ++t)
+    {
+        ng_index key[3];
+        sorted_triple(in->triangles + 3*t, key);
+        bucket[start[key[0]]++] = t;
+    }
+    /* start[i] now ends bucket i; bucket i begins where bucket i - 1 ends */
+    for (size_t i = 0, begin = 0; i < np && st == NG_OK; begin = start[i++])
+    {
+        for (size_t j = begin; j < start[i] && st == NG_OK; ++j)
+        {
+            ng_index a[3];
+            sorted_triple(in->triangles + 3*bucket[j], a);
+            for (size_t k = begin; k < j; ++k)
+            {
+                ng_index b[3];
+                sorted_triple(in->triangles + 3*bucket[k], b);
+                if (a[1] == b[1] && a[2] == b[2])
+                {
+                    /* report the later triangle as the duplicate */
+                    size_t first = bucket[k] < bucket[j] ? bucket[k] : bucket[j];
+                    size_t second = bucket[k] < bucket[j] ? bucket[j] : bucket[k];
+                    *bad = (long)second;
+                    *other = (long)first;
+                    st = NG_ERR_DUPLICATE;
+                    break;
+                }
+            }
+        }
+    }
+done:
+    free(start);
+    free(bucket);
+    return st;
+}
+
+/*
  * Edges from half-edges without sorting: half-edges are bucketed by their
  * smaller vertex (compressed rows), then matched within the bucket.  An edge
  * with more than two half-edges is non-manifold; two half-edges running the
- * same way mean the two triangles are oriented inconsistently.
+ * same way mean the two triangles are oriented inconsistently (unless
+ * !strict: then they are made neighbours, for orient_consistently).
  */
-static ng_status build_edges(ng_surface *s, long *bad)
+static ng_status build_edges(ng_surface *s, int strict, long *bad, long *other)
 {
     size_t nt = s->n_tris, np = s->n_points, nh = 3*nt;
     ng_status st = NG_OK;
@@ -201,12 +276,14 @@ static ng_status build_edges(ng_surface *s, long *bad)
                 if (++mates > 1)
                 {
                     *bad = (long)(g/3);
+                    *other = (long)(h/3);
                     st = NG_ERR_NONMANIFOLD;
                     goto done;
                 }
-                if (c == a)
+                if (c == a && strict)
                 {
                     *bad = (long)(g/3);
+                    *other = (long)(h/3);
                     st = NG_ERR_ORIENTATION;
                     goto done;
                 }
@@ -240,6 +317,125 @@ static ng_status build_edges(ng_surface *s, long *bad)
 done:
     free(start);
     free(bucket);
+    return st;
+}
+
+static void free_edges(ng_surface *s)
+{
+    free(s->tri_edges);
+    free(s->neighbours);
+    free(s->edge_flags);
+    free(s->edge_c);
+    free(s->point_on_boundary);
+    s->tri_edges = s->neighbours = NULL;
+    s->edge_flags = s->point_on_boundary = NULL;
+    s->edge_c = NULL;
+}
+
+/* Does neighbour u run along side k of triangle t in the same direction
+ * (both triangles then disagree in orientation)? */
+static int same_direction(const ng_surface *s, size_t t, int k, ng_index u)
+{
+    ng_index a = s->tris[3*t + k], b = s->tris[3*t + (k + 1)%3];
+    for (int m = 0; m < 3; ++m)
+    {
+        if (s->tris[3*u + m] == a && s->tris[3*u + (m + 1)%3] == b)
+        {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/*
+ * Consistent orientation (config.orient_consistently), on edges built with
+ * strict = 0.  A breadth-first walk over each connected piece gives every
+ * triangle a flip bit relative to the piece's first triangle: crossing an
+ * edge both triangles run the same way toggles it.  A triangle reached with
+ * both bits cannot be oriented (Moebius).  The piece then keeps the
+ * orientation of the larger area (its first triangle's on a tie), and the
+ * flipped triangles have two points swapped; the edges are built again.
+ */
+static ng_status orient_consistently(ng_surface *s, size_t *n_flipped, long *bad, long *other)
+{
+    size_t nt = s->n_tris;
+    signed char *flip = malloc(nt);
+    size_t *queue = malloc(nt*sizeof *queue);
+    ng_status st = NG_OK;
+    *n_flipped = 0;
+    if (!flip || !queue)
+    {
+        st = NG_ERR_NOMEM;
+        goto done;
+    }
+    memset(flip, -1, nt);
+    size_t tail = 0;
+    for (size_t seed = 0; seed < nt; ++seed)
+    {
+        if (flip[seed] >= 0)
+        {
+            continue;
+        }
+        size_t piece = tail, head = tail;
+        double kept = 0, flipped = 0;
+        flip[seed] = 0;
+        queue[tail++] = seed;
+        while (head < tail)
+        {
+            size_t t = queue[head++];
+            double e1[3], e2[3], n[3];
+            ng_sub(s->points + 3*s->tris[3*t + 1], s->points + 3*s->tris[3*t], e1);
+            ng_sub(s->points + 3*s->tris[3*t + 2], s->points + 3*s->tris[3*t], e2);
+            ng_cross(e1, e2, n);
+            *(flip[t] ? &flipped : &kept) += ng_norm(n);
+            for (int k = 0; k < 3; ++k)
+            {
+                ng_index u = s->neighbours[3*t + k];
+                if (u < 0)
+                {
+                    continue;
+                }
+                signed char want = (signed char)(flip[t] ^ same_direction(s, t, k, u));
+                if (flip[u] < 0)
+                {
+                    flip[u] = want;
+                    queue[tail++] = (size_t)u;
+                }
+                else if (flip[u] != want)
+                {
+                    *bad = (long)u;
+                    *other = (long)t;
+                    st = NG_ERR_ORIENTATION;
+                    goto done;
+                }
+            }
+        }
+        if (flipped > kept)
+        {
+            for (size_t q = piece; q < tail; ++q)
+            {
+                flip[queue[q]] ^= 1;
+            }
+        }
+    }
+    for (size_t t = 0; t < nt; ++t)
+    {
+        if (flip[t])
+        {
+            ng_index x = s->tris[3*t + 1];
+            s->tris[3*t + 1] = s->tris[3*t + 2];
+            s->tris[3*t + 2] = x;
+            ++*n_flipped;
+        }
+    }
+    if (*n_flipped)
+    {
+        free_edges(s);
+        st = build_edges(s, 1, bad, other);
+    }
+done:
+    free(flip);
+    free(queue);
     return st;
 }
 
@@ -290,6 +486,7 @@ ng_status ng_surface_build(const ng_surface_input *in,
     ng_surface_info local;
     memset(&local, 0, sizeof local);
     local.bad_item = -1;
+    local.other_item = -1;
     ng_status st = NG_OK;
     ng_surface *s = NULL;
 
@@ -308,7 +505,8 @@ ng_status ng_surface_build(const ng_surface_input *in,
     }
     if ((st = validate_points(in, &local.bad_item)) != NG_OK
      || (st = validate_triangles(in, cfg.zero_area_tol, &local.bad_item)) != NG_OK
-     || (st = validate_usage(in, &local.bad_item)) != NG_OK)
+     || (st = validate_usage(in, &local.bad_item)) != NG_OK
+     || (st = validate_distinct(in, &local.bad_item, &local.other_item)) != NG_OK)
     {
         goto done;
     }
@@ -332,7 +530,12 @@ ng_status ng_surface_build(const ng_surface_input *in,
     memcpy(s->points, in->points, 3*s->n_points*sizeof *s->points);
     memcpy(s->tris, in->triangles, 3*s->n_tris*sizeof *s->tris);
 
-    if ((st = build_edges(s, &local.bad_item)) != NG_OK
+    size_t n_flipped = 0;
+    if ((st = build_edges(s, !cfg.orient_consistently, &local.bad_item,
+                          &local.other_item)) != NG_OK
+     || (cfg.orient_consistently
+      && (st = orient_consistently(s, &n_flipped, &local.bad_item,
+                                   &local.other_item)) != NG_OK)
      || (st = ng_build_corner_normals(s, in->point_normals, &local.bad_item)) != NG_OK)
     {
         goto done;
@@ -354,6 +557,8 @@ ng_status ng_surface_build(const ng_surface_input *in,
     compute_info(s);
     local = s->info;
     local.bad_item = -1;
+    local.other_item = -1;
+    local.n_flipped_triangles = n_flipped;
 
 done:
     local.status = st;

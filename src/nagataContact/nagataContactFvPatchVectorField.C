@@ -470,6 +470,15 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             << " solidDisplacementFoam"
             << exit(FatalError);
     }
+    if (internalField().name() == "Dcorr")
+    {
+        FatalErrorInFunction
+            << "nagataContact on patch " << patch().name() << " of field "
+            << "Dcorr: solidEquilibriumDisplacementFoam solves for a"
+            << " displacement correction, which nagataContact does not"
+            << " support: use solidDisplacementFoam"
+            << exit(FatalError);
+    }
     const dictionary& mechanicalProperties =
         db().lookupObject<IOdictionary>("mechanicalProperties");
     const fvPatchField<scalar>& rho =

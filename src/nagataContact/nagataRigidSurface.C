@@ -7,6 +7,11 @@
 #include "triSurface.H"
 #include "OSspecific.H"
 
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <strings.h>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -163,10 +168,146 @@ const Foam::nagataRigidSurface& Foam::nagataRigidSurface::New
 }
 
 
+// What OpenFOAM's STL reader cannot say: it takes a file for binary only when
+// its size matches the triangle count in the header, and otherwise parses it
+// as ASCII, where binary bytes crash the scanner (exit 2, no message).  So: a
+// file not starting with "solid" must hold the 84-byte header and 50 bytes per
+// announced triangle, with finite coordinates; one starting with "solid"
+// must be text.
+static void checkStl(const Foam::fileName& file, const Foam::dictionary& dict)
+{
+    using namespace Foam;
+    std::ifstream is(file, std::ios::binary);
+    const std::string bytes
+    (
+        (std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>()
+    );
+    std::size_t pos = 0;
+    while (pos < bytes.size() && pos < 80 && std::isspace(bytes[pos]))
+    {
+        ++pos;
+    }
+    const bool solid =
+        bytes.size() >= pos + 5
+     && strncasecmp(bytes.c_str() + pos, "solid", 5) == 0;
+    if (bytes.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "surface file " << file << " is empty" << nl
+            << exit(FatalIOError);
+    }
+    if (!solid)
+    {
+        if (bytes.size() < 84)
+        {
+            FatalIOErrorInFunction(dict)
+                << "surface file " << file << ": neither an ASCII STL (it does"
+                << " not start with 'solid') nor a binary STL (" << bytes.size()
+                << " bytes, shorter than the 84-byte header)" << nl
+                << exit(FatalIOError);
+        }
+        uint32_t nTris = 0;
+        std::memcpy(&nTris, bytes.data() + 80, 4);
+        const double expected = 84 + 50.0*nTris;
+        if (bytes.size() < expected)
+        {
+            FatalIOErrorInFunction(dict)
+                << "surface file " << file << ": truncated binary STL: its"
+                << " header announces " << nTris << " triangles ("
+                << expected << " bytes), the file has " << bytes.size()
+                << " bytes" << nl << exit(FatalIOError);
+        }
+        // the reader merges points by sorting them: NaN or Inf traps
+        for (uint32_t t = 0; t < nTris; ++t)
+        {
+            for (int k = 0; k < 9; ++k)
+            {
+                float x;
+                std::memcpy(&x, bytes.data() + 84 + 50*std::size_t(t) + 12 + 4*k, 4);
+                if (!std::isfinite(x))
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "surface file " << file << ": binary STL triangle "
+                        << t << " (counting from 0), corner " << k/3
+                        << ": non-finite coordinate " << x << nl
+                        << exit(FatalIOError);
+                }
+            }
+        }
+        return;
+    }
+    for (std::size_t i = 0; i < bytes.size(); ++i)
+    {
+        const unsigned char c = bytes[i];
+        if (c == 0 || (c < 32 && !std::isspace(c)) || c == 127)
+        {
+            FatalIOErrorInFunction(dict)
+                << "surface file " << file << ": starts with 'solid' as an"
+                << " ASCII STL does, but holds binary data (byte " << i
+                << "): a damaged file, or a binary STL whose header begins"
+                << " with 'solid' (change the first 5 bytes)" << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::triSurface Foam::nagataRigidSurface::readFile
+(
+    const fileName& file,
+    const dictionary& dict
+)
+{
+    if (!isFile(file))
+    {
+        FatalIOErrorInFunction(dict)
+            << "keyword surface: the surface file " << file
+            << " does not exist (surfaces are read from constant/triSurface)"
+            << nl << exit(FatalIOError);
+    }
+    if (file.hasExt("stl") || file.hasExt("STL") || file.hasExt("stlb"))
+    {
+        checkStl(file, dict);
+    }
+
+    // The reader's own errors (a syntax error, a non-number), caught to say
+    // which file they are about
+    const bool throwing = FatalError.throwExceptions();
+    const bool throwingIO = FatalIOError.throwExceptions();
+    string message;
+    triSurface tri;
+    try
+    {
+        tri = triSurface(file);
+    }
+    catch (const Foam::error& err)
+    {
+        message = err.message();
+    }
+    FatalError.throwExceptions(throwing);
+    FatalIOError.throwExceptions(throwingIO);
+    if (!message.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "surface file " << file << " could not be read: " << message.c_str()
+            << nl << exit(FatalIOError);
+    }
+    if (tri.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "keyword surface: the surface file " << file
+            << " holds no triangles" << nl << exit(FatalIOError);
+    }
+    return tri;
+}
+
+
 ng_surface* Foam::nagataRigidSurface::build
 (
     const triSurface& tri,
+    const fileName& file,
     const ng_surface_config& config,
+    const dictionary& dict,
     ng_surface_info& info
 )
 {
@@ -195,8 +336,52 @@ ng_surface* Foam::nagataRigidSurface::build
     in.triangles = tris.cdata();
     in.point_normals = nullptr;
 
+    ng_surface_config cfg = config;
+    cfg.orient_consistently = 1;
     ng_surface* surf = nullptr;
-    ng_surface_build(&in, &config, &surf, &info);
+    const ng_status st = ng_surface_build(&in, &cfg, &surf, &info);
+    if (st != NG_OK)
+    {
+        const bool isPoint =
+            st == NG_ERR_NONFINITE || st == NG_ERR_UNUSED_POINT
+         || st == NG_ERR_DEGENERATE;
+        FatalIOErrorInFunction(dict)
+            << "surface file " << file << ": " << ng_strerror(st);
+        const label item = label(info.bad_item), other = label(info.other_item);
+        if (item >= 0 && isPoint)
+        {
+            FatalIOError << ": point " << item << " at " << pts[item];
+        }
+        else if (item >= 0 && item < tri.size())
+        {
+            const auto corners = [&](const label t)
+            {
+                OStringStream os;
+                os  << pts[tri[t][0]] << ", " << pts[tri[t][1]] << ", "
+                    << pts[tri[t][2]];
+                return os.str();
+            };
+            FatalIOError
+                << ": triangle " << item << " (" << corners(item).c_str() << ")";
+            if (other >= 0 && other < tri.size())
+            {
+                FatalIOError
+                    << (st == NG_ERR_DUPLICATE ? " repeats" : " meets")
+                    << " triangle " << other << " (" << corners(other).c_str()
+                    << ")";
+            }
+            FatalIOError << "; triangles count from 0";
+        }
+        FatalIOError << nl << exit(FatalIOError);
+    }
+    if (info.n_flipped_triangles)
+    {
+        WarningInFunction
+            << "surface file " << file << ": " << info.n_flipped_triangles
+            << " of " << tri.size() << " triangles were oriented against"
+            << " their neighbours and have been flipped to agree with them"
+            << " (the orientation of the larger area kept)" << endl;
+    }
     return surf;
 }
 
@@ -215,39 +400,9 @@ Foam::nagataRigidSurface::nagataRigidSurface
     file_(file),
     surface_(nullptr)
 {
-    if (!isFile(file_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "keyword surface: the surface file " << file_
-            << " does not exist (surfaces are read from constant/triSurface)"
-            << nl << exit(FatalIOError);
-    }
-    const triSurface tri(file_);
-    if (tri.empty())
-    {
-        FatalIOErrorInFunction(dict)
-            << "keyword surface: the surface file " << file_
-            << " holds no triangles" << nl << exit(FatalIOError);
-    }
-
+    const triSurface tri(readFile(file_, dict));
     ng_surface_info info;
-    surface_ = build(tri, config, info);
-    const ng_status st = info.status;
-    if (st != NG_OK)
-    {
-        const bool isPoint =
-            st == NG_ERR_NONFINITE || st == NG_ERR_UNUSED_POINT
-         || st == NG_ERR_DEGENERATE;
-        FatalIOErrorInFunction(dict)
-            << "surface file " << file_ << ": " << ng_strerror(st);
-        if (info.bad_item >= 0)
-        {
-            FatalIOError
-                << " (" << (isPoint ? "point " : "triangle ") << info.bad_item
-                << ")";
-        }
-        FatalIOError << nl << exit(FatalIOError);
-    }
+    surface_ = build(tri, file_, config, dict, info);
 
     Info<< "nagataContact: surface " << file_.name() << ": "
         << tri.size() << " triangles, " << info.n_edges << " edges ("

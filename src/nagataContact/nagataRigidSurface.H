@@ -105,12 +105,26 @@ public:
             const dictionary& dict
         );
 
-        //- Build the core's surface from a triSurface; nullptr on failure,
-        //- with the status and the first bad item in info
+        //- Read a surface file with OpenFOAM's triSurface reader, after
+        //- checking what that reader cannot report (a truncated binary STL,
+        //- binary bytes in an ASCII one); a missing, empty or unreadable file
+        //- stops with a FatalIOError naming it (dict gives the context)
+        static triSurface readFile
+        (
+            const fileName& file,
+            const dictionary& dict
+        );
+
+        //- Build the core's surface from tri (read from file): triangles
+        //- oriented against their neighbours are flipped with a warning;
+        //- any other defect stops with a FatalIOError naming the file, the
+        //- defect and the item (index and position)
         static ng_surface* build
         (
             const triSurface& tri,
+            const fileName& file,
             const ng_surface_config& config,
+            const dictionary& dict,
             ng_surface_info& info
         );
 

@@ -172,6 +172,10 @@ check_bad_input()
     expect relaxationFactor 1.5 "keyword relaxationFactor" "1.5" "(0, 1]"
     expect relaxationFactor 0 "keyword relaxationFactor" "(0, 1]"
     expect featureAngle 200 "keyword featureAngle" "200" "[0, 180]"
+    expect penaltyScale big "keyword penaltyScale" "big" "is not a number"
+    expect penaltyFactor -1e9 "keyword penaltyFactor" "outside the allowed range"
+    expect penaltyFactor "(1 2)" "keyword penaltyFactor" "is not a number"
+    expect featureAngle -1 "keyword featureAngle" "[0, 180]"
     expect surface missing.stl "keyword surface" "missing.stl" "does not exist"
     expect functions.contact.patches "(inner)" "patch inner" "not nagataContact"
     expect functions.contact.patches "(nowhere)" "nowhere" "no patch of the mesh"
@@ -190,7 +194,145 @@ check_bad_input()
         echo "FAIL: no flipNormals warning for inverted normals"
         ok=1
     fi
+    # solvers without the fields the condition needs: potentialFoam (U, no
+    # material) and solidEquilibriumDisplacementFoam (it solves for Dcorr)
+    cd .. && cp -r case solvers && cd solvers
+    cp D.orig 0/D
+    sed 's/object *D;/object U;/; s/^dimensions.*/dimensions [0 1 -1 0 0 0 0];/; s/tractionDisplacement;/fixedValue;/' \
+        0/D > 0/U
+    cat > 0/p <<'EOF_P'
+FoamFile { version 2.0; format ascii; class volScalarField; object p; }
+dimensions [0 2 -2 0 0 0 0];
+internalField uniform 0;
+boundaryField { ".*" { type zeroGradient; } inner { type fixedValue; value uniform 0; }
+    frontAndBack { type empty; } "symmetry.*" { type symmetryPlane; } }
+EOF_P
+    foamDictionary -entry potentialFlow -set '{ nNonOrthogonalCorrectors 0; }' system/fvSolution > /dev/null
+    foamDictionary -entry solvers -set '{ "(Phi|D|Dcorr)" { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0.1; } }' \
+        system/fvSolution > /dev/null
+    foamDictionary -entry stressAnalysis.accelerationFactor -set 0.1 system/fvSolution > /dev/null
+    foamDictionary -entry divSchemes -set '{ default Gauss linear; }' system/fvSchemes > /dev/null
+    foamDictionary -entry laplacianSchemes -set '{ default Gauss linear corrected; }' system/fvSchemes > /dev/null
+    local solver pattern
+    for solver in potentialFoam solidEquilibriumDisplacementFoam
+    do
+        pattern="which this solver does not provide"
+        [ $solver = potentialFoam ] || pattern="solves for a displacement correction"
+        $solver > log.$solver 2>&1
+        local status=$?
+        n=$((n + 1))
+        if [ "$status" = 0 ] || [ "$status" -gt 128 ] || ! grep -q "$pattern" log.$solver
+        then
+            echo "FAIL: $solver: exit status $status, expected '$pattern':"
+            grep -A4 'FATAL' log.$solver
+            ok=1
+        else
+            echo "$solver: $(grep -m1 "$pattern" log.$solver | sed 's/^ *//')"
+        fi
+    done
     [ "$ok" = 0 ] && echo "$n bad inputs, each stopped with a message naming it; inverted normals warned"
+    return $ok
+}
+
+# Bad surface files (issue 5), on the tube case of check_bad_input: each
+# stops the solver with a FatalIOError naming the file and the defect (and
+# the item: triangle or point, with its position), no crash; a surface with
+# triangles oriented against their neighbours is repaired with a warning and
+# gives the clean surface's force (1e-8 relative: the solver converges to
+# 1e-9, and the flipped patches differ from the clean ones in round-off
+# only); a surface that never touches the body gives zero force.
+check_bad_surface()
+{
+    cp -r "$top/tutorials/compressedTube" case && cd case && ./Allclean
+    mkdir -p constant/triSurface
+    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    surfaceConvert good.stl good.stlb > log.surfaceConvert 2>&1 || return 1
+    # the files: line 4 is the first vertex, lines 2-8 the first facet
+    : > empty.stl
+    head -c 300 good.stlb > truncated.stl
+    head -c 50 good.stlb > short.stl
+    { cat good.stl; head -c 200 good.stlb; } > binaryInAscii.stl
+    sed '21s/.*/garbage 1 2 x/' good.stl > garbage.stl
+    sed '4s/vertex [^ ]*/vertex nan/' good.stl > nan.stl
+    sed '4s/vertex [^ ]*/vertex inf/' good.stl > inf.stl
+    cp good.stlb nanBinary.stl
+    printf '\000\000\300\177' | dd of=nanBinary.stl bs=1 seek=96 conv=notrunc 2> /dev/null
+    awk 'NR == 5 { print prev; next } { prev = $0; print }' good.stl > zeroArea.stl
+    { head -n 8 good.stl; tail -n +2 good.stl; } > duplicate.stl
+    # a fin on the first diagonal edge: three triangles on one edge
+    { head -n -1 good.stl; sed -n '2,4p' good.stl; sed -n '5p' good.stl
+      echo "      vertex 0.07 0 0.0005"; sed -n '7,8p' good.stl; tail -n 1 good.stl; } > nonManifold.stl
+    # triangles 1 and 5 reversed (two vertices swapped)
+    awk '{ l[NR] = $0 } END { for (i = 1; i <= NR; i++) {
+            j = i; if (i == 11 || i == 39) j = i + 1; else if (i == 12 || i == 40) j = i - 1; print l[j] } }' \
+        good.stl > reversed.stl
+    local ok=0 n=0
+    expect()
+    {
+        local file="$1" status pattern
+        shift
+        cp "$file" constant/triSurface/rigidTube.stl
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$file 2>&1
+        status=$?
+        n=$((n + 1))
+        if [ "$status" = 0 ] || [ "$status" -gt 128 ]
+        then
+            echo "FAIL: $file: exit status $status (expected a FatalIOError, no crash)"
+            tail -n 5 log.$file
+            ok=1
+            return
+        fi
+        for pattern in "rigidTube.stl" "$@"
+        do
+            grep -q -- "$pattern" log.$file || {
+                echo "FAIL: $file: no '$pattern' in the message:"
+                grep -A4 'FATAL' log.$file
+                ok=1
+                return
+            }
+        done
+        echo "$file: $(grep -A1 -m1 'FATAL' log.$file | tail -n 1 | cut -c1-160)"
+    }
+    expect empty.stl "is empty"
+    expect truncated.stl "truncated binary STL" "announces 26 triangles" "300 bytes"
+    expect short.stl "shorter than the 84-byte header"
+    expect binaryInAscii.stl "holds binary data"
+    expect garbage.stl "could not be read" "line 21" "garbage"
+    expect nan.stl "could not be read" "line 4" "nan"
+    expect inf.stl "could not be read" "line 4" "inf"
+    expect nanBinary.stl "triangle 0" "non-finite coordinate"
+    expect zeroArea.stl "zero-area triangle" "triangle 0 ("
+    expect duplicate.stl "same three points" "triangle 1 (" "repeats triangle 0"
+    expect nonManifold.stl "more than two triangles" "triangle 26 (" "meets triangle"
+
+    # repaired orientation, and the same force as the clean surface
+    local f
+    for f in good reversed
+    do
+        cp $f.stl constant/triSurface/rigidTube.stl
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$f 2>&1 || { tail -n 20 log.$f; return 1; }
+        tail -n 1 postProcessing/contact/0/outer.dat > force.$f
+    done
+    grep -q "2 of 26 triangles were oriented against their neighbours" log.reversed \
+        || { echo "FAIL: no warning about the 2 reversed triangles"; ok=1; }
+    paste -d' ' force.good force.reversed | awk '{
+            d = sqrt(($2 - $19)^2 + ($3 - $20)^2); F = sqrt($2^2 + $3^2)
+            printf "reversed triangles 1 and 5: flipped with a warning; force %.10g N, clean surface %.10g N (%.1e relative)\n", sqrt($19^2 + $20^2), F, d/F
+            exit !(F > 1 && d <= 1e-8*F)
+        }' || ok=1
+
+    # a surface 5 mm away from the body: zero force, nothing active
+    awk -f makeTubeSurface -v R=0.070 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 \
+        > constant/triSurface/rigidTube.stl
+    rm -rf 1 postProcessing
+    solidDisplacementFoam > log.far 2>&1 || { tail -n 20 log.far; return 1; }
+    awk '!/^#/ { printf "surface 5 mm away: force (%g %g %g), %d of %d faces active\n", $2, $3, $4, $13, $14
+            exit !($2 == 0 && $3 == 0 && $4 == 0 && $13 == 0) }' postProcessing/contact/0/outer.dat || ok=1
+    [ "$ok" = 0 ] && echo "$n bad surface files, each stopped with a message naming the file and the defect; reversed triangles repaired; a distant surface gives zero force"
     return $ok
 }
 

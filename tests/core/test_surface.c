@@ -122,6 +122,131 @@ static void test_orientation(void **state)
     assert_int_equal(bad, 1);
 }
 
+static void test_duplicate(void **state)
+{
+    (void)state;
+    /* triangle 2 repeats triangle 0, in the same and in reversed order */
+    ng_index same[9] = {0, 1, 2, 0, 2, 3, 1, 2, 0};
+    ng_index reversed[9] = {0, 1, 2, 0, 2, 3, 2, 1, 0};
+    ng_index *cases[2] = {same, reversed};
+    for (int c = 0; c < 2; ++c)
+    {
+        ng_surface_input in = {4, square_points, 3, cases[c], NULL};
+        ng_surface *s = NULL;
+        ng_surface_info info;
+        assert_int_equal(ng_surface_build(&in, NULL, &s, &info), NG_ERR_DUPLICATE);
+        assert_int_equal(info.bad_item, 2);
+        assert_int_equal(info.other_item, 0);
+    }
+}
+
+/* The cylinder strip with triangles 3, 8 and 9 reversed (as CAD exports
+ * sometimes write them): with orient_consistently it builds, 3 triangles
+ * flipped, and every projection equals the clean surface's (a Nagata patch
+ * does not depend on the order of its corners); without, it fails naming
+ * triangle 3's piece.  With more than half the area reversed, the reversed
+ * orientation wins: the three others flip and the gap changes sign. */
+static void test_orient_consistently(void **state)
+{
+    (void)state;
+    ng_shape m = ng_shape_cylinder(8, 2, 1.0, 0, 1.5, 0.5, 1);
+    ng_surface *clean = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_index *tris = malloc(3*m.n_triangles*sizeof *tris);
+    memcpy(tris, m.triangles, 3*m.n_triangles*sizeof *tris);
+    const size_t reversed[3] = {3, 8, 9};
+    for (int r = 0; r < 3; ++r)
+    {
+        ng_index x = tris[3*reversed[r] + 1];
+        tris[3*reversed[r] + 1] = tris[3*reversed[r] + 2];
+        tris[3*reversed[r] + 2] = x;
+    }
+    ng_surface_input in = {m.n_points, m.points, m.n_triangles, tris, NULL};
+    ng_surface_config cfg = ng_surface_config_default();
+    ng_surface *s = NULL;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_ERR_ORIENTATION);
+    assert_true(info.bad_item >= 0 && info.other_item >= 0);
+    cfg.orient_consistently = 1;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
+    assert_int_equal(info.n_flipped_triangles, 3);
+    unsigned long long seed = 7;
+    double worst = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        double th = ng_shape_random(&seed, 0, 1.5), z = ng_shape_random(&seed, 0, 1);
+        double r = ng_shape_random(&seed, 0.8, 1.2);
+        double p[3] = {r*cos(th), r*sin(th), z};
+        ng_projection a, b;
+        ng_project_point(clean, p, HUGE_VAL, -1, NULL, &a);
+        ng_project_point(s, p, HUGE_VAL, -1, NULL, &b);
+        worst = fmax(worst, fabs(a.gap - b.gap));
+        for (int k = 0; k < 3; ++k)
+        {
+            worst = fmax(worst, fabs(a.point[k] - b.point[k]));
+            worst = fmax(worst, fabs(a.normal[k] - b.normal[k]));
+        }
+    }
+    print_message("# reoriented cylinder strip: 3 triangles flipped, max difference"
+                  " to the clean surface %.2e\n", worst);
+    assert_true(worst < 1e-12);
+    ng_surface_destroy(s);
+
+    /* the majority wins: reverse all but triangles 3, 8 and 9 */
+    for (size_t t = 0; t < m.n_triangles; ++t)
+    {
+        ng_index x = tris[3*t + 1];
+        tris[3*t + 1] = tris[3*t + 2];
+        tris[3*t + 2] = x;
+    }
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
+    assert_int_equal(info.n_flipped_triangles, 3);
+    double p[3] = {0.9*cos(0.7), 0.9*sin(0.7), 0.5};
+    ng_projection a, b;
+    ng_project_point(clean, p, HUGE_VAL, -1, NULL, &a);
+    ng_project_point(s, p, HUGE_VAL, -1, NULL, &b);
+    assert_true(a.gap > 0.05 && fabs(a.gap + b.gap) < 1e-12);
+    ng_surface_destroy(s);
+    free(tris);
+    ng_surface_destroy(clean);
+    ng_shape_free(&m);
+}
+
+/* A Moebius strip cannot be oriented: orient_consistently fails too. */
+static void test_moebius_fails(void **state)
+{
+    (void)state;
+    enum { N = 12 };
+    double p[2*N*3];
+    ng_index t[2*N*3];
+    for (int i = 0; i < N; ++i)
+    {
+        double u = 2*acos(-1.0)*i/N, w = 0.3;
+        for (int side = 0; side < 2; ++side)
+        {
+            double v = side ? w : -w;
+            double *q = p + 3*(2*i + side);
+            q[0] = (1 + v*cos(u/2))*cos(u);
+            q[1] = (1 + v*cos(u/2))*sin(u);
+            q[2] = v*sin(u/2);
+        }
+    }
+    for (int i = 0; i < N; ++i)
+    {
+        /* the last quad joins column N-1 to column 0 with the sides swapped */
+        ng_index a = 2*i, b = 2*i + 1;
+        ng_index c = i + 1 < N ? 2*(i + 1) : 1, d = i + 1 < N ? 2*(i + 1) + 1 : 0;
+        ng_index quad[6] = {a, c, d, a, d, b};
+        memcpy(t + 6*i, quad, sizeof quad);
+    }
+    ng_surface_input in = {2*N, p, 2*N, t, NULL};
+    ng_surface_config cfg = ng_surface_config_default();
+    cfg.orient_consistently = 1;
+    ng_surface *s = NULL;
+    ng_surface_info info;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_ERR_ORIENTATION);
+    assert_null(s);
+}
+
 static void test_invalid_arguments(void **state)
 {
     (void)state;
@@ -203,6 +328,9 @@ int run_surface_tests(void)
         cmocka_unit_test(test_unused_point),
         cmocka_unit_test(test_nonmanifold),
         cmocka_unit_test(test_orientation),
+        cmocka_unit_test(test_duplicate),
+        cmocka_unit_test(test_orient_consistently),
+        cmocka_unit_test(test_moebius_fails),
         cmocka_unit_test(test_invalid_arguments),
         cmocka_unit_test(test_strerror),
         cmocka_unit_test(test_box_creases),

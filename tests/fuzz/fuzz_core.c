@@ -68,6 +68,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     cfg.boundary = (ng_boundary_normals)((opt >> 4) & 1);
     cfg.crease_edges = (ng_crease_edges)((opt >> 5) & 1);
     cfg.flip_normals = (opt >> 6) & 1;
+    cfg.orient_consistently = (opt >> 7) & 1;
     cfg.feature_angle = next_byte(&r)*180.0/255.0;
 
     ng_surface_input in = {np, points, nt, tris, normals};

@@ -21,6 +21,7 @@ typedef enum ng_status
     NG_ERR_UNUSED_POINT,    /* a point belongs to no triangle */
     NG_ERR_NONMANIFOLD,     /* an edge is shared by more than two triangles */
     NG_ERR_ORIENTATION,     /* neighbouring triangles are oriented inconsistently */
+    NG_ERR_DUPLICATE,       /* two triangles have the same three points */
     NG_ERR_DEGENERATE,      /* a supplied normal has zero length */
     NG_ERR_NOMEM,           /* out of memory */
     NG_ERR_MAXITER,         /* Newton reached its iteration limit (result still finite) */

@@ -91,6 +91,13 @@ typedef struct ng_surface_config
     /* A triangle whose |cross product| is below zero_area_tol*(longest edge)^2
      * has zero area (slivers above it are accepted). */
     double zero_area_tol;            /* default 1e-12 */
+
+    /* Triangles oriented against their neighbours (CAD exports) are flipped
+     * to agree with them, the orientation holding the larger area winning in
+     * each connected piece, and counted in info.n_flipped_triangles; 0 fails
+     * with NG_ERR_ORIENTATION instead.  A piece that cannot be oriented (a
+     * Moebius strip) fails either way. */
+    int orient_consistently;         /* default 0 */
 } ng_surface_config;
 
 /* The caller's surface; arrays are copied, the caller keeps ownership. */
@@ -106,11 +113,15 @@ typedef struct ng_surface_input
 
 /* What the build found.  On failure, status says what is wrong and
  * bad_item which item: the point (NONFINITE, UNUSED_POINT, DEGENERATE), the
- * triangle (INDEX, ZERO_AREA, NONMANIFOLD, ORIENTATION) or -1. */
+ * triangle (INDEX, ZERO_AREA, NONMANIFOLD, ORIENTATION, DUPLICATE) or -1;
+ * other_item the triangle it conflicts with (the one it duplicates, the
+ * neighbour across the edge) or -1.  Indices count from 0. */
 typedef struct ng_surface_info
 {
     ng_status status;
     long bad_item;
+    long other_item;
+    size_t n_flipped_triangles;      /* with orient_consistently */
     size_t n_edges;
     size_t n_boundary_edges;
     size_t n_crease_edges;
