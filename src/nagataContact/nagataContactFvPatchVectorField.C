@@ -292,7 +292,19 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     {
         fvPatchVectorField::operator=(patchInternalField());
     }
-    refValue() = *this;
+    // The coefficients of the last iteration, when written: the solver's
+    // first gradient after a restart (its boundary snGrad) then equals the
+    // uninterrupted run's, and so does every iteration after it
+    if (dict.found("refValue"))
+    {
+        refValue() = vectorField("refValue", dict, n);
+        refGrad() = vectorField("refGradient", dict, n);
+        valueFraction() = symmTensorField("valueFraction", dict, n);
+    }
+    else
+    {
+        refValue() = *this;
+    }
 }
 
 
@@ -755,6 +767,9 @@ void Foam::nagataContactFvPatchVectorField::write(Ostream& os) const
     tractionT_.writeEntry("contactTangentialTraction", os);
     position_.writeEntry("contactPosition", os);
     active_.writeEntry("contactActive", os);
+    refValue().writeEntry("refValue", os);
+    refGrad().writeEntry("refGradient", os);
+    valueFraction().writeEntry("valueFraction", os);
     writeEntry("value", os);
 }
 

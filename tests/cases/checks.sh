@@ -21,6 +21,29 @@ make_indenter()
         -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
 }
 
+# field_values file: every number of the internalField of an ASCII field
+# file, at the precision written (foamDictionary would round to 6 digits)
+field_values()
+{
+    awk '/^internalField/ { f = 1; next } f && /^\)/ { exit } f' "$1" \
+        | tr '()' '  ' | tr -s ' ' '\n' | grep -E '^-?[0-9.]' | tail -n +2
+}
+
+# max_rel_diff: two columns of numbers on stdin, max |a - b| / max |a|
+max_rel_diff()
+{
+    awk '{ x = $1; d = x - $2; if (x < 0) x = -x; if (d < 0) d = -d
+           if (x > m) m = x; if (d > dm) dm = d; n++ }
+         END { if (n == 0 || m == 0) print "nan"; else printf "%.3g\n", dm/m }'
+}
+
+# force_columns file: the force columns (2-10) of every row of a function
+# object file, one number per line
+force_columns()
+{
+    awk '!/^#/ { for (i = 2; i <= 10; i++) print $i }' "$1"
+}
+
 # within value lo hi: lo <= value <= hi
 within()
 {
@@ -488,8 +511,7 @@ check_restart()
     # forces: the last rows; D: every number of the internal field at t = 6
     paste -d' ' <(tail -n 1 full/postProcessing/contact/0/bottom.dat) \
         <(tail -n 1 postProcessing/contact/3/bottom.dat) > forces.txt
-    paste -d' ' <(foamDictionary -entry internalField -value full/6/D | tr '()' '  ' | tr ' ' '\n' | grep -E '^-?[0-9]') \
-        <(foamDictionary -entry internalField -value 6/D | tr '()' '  ' | tr ' ' '\n' | grep -E '^-?[0-9]') > D.txt
+    paste -d' ' <(field_values full/6/D) <(field_values 6/D) > D.txt
     awk -v a=$a -v b=$b -v c=$c 'FNR == NR {
             for (i = 2; i <= 10; i++) { x = $i; y = $(i + 17); s = (x > 0 ? x : -x); if (s > fmax) fmax = s;
                 d = x - y; if (d < 0) d = -d; if (d > fdiff) fdiff = d }
@@ -501,6 +523,102 @@ check_restart()
             printf "restart at t = 3: forces differ by %.2e relative, D by %.2e relative (%d values); outer iterations %d = %d + %d\n", fdiff/fmax, ddiff/dmax, n, a, b, c
             exit !(fdiff <= 1e-10*fmax && ddiff <= 1e-10*dmax && n > 0 && a == b + c)
         }' forces.txt D.txt
+}
+
+# Parallel runs (issue 5): the sliding block (20 x 10 cells, dragged 1 mm,
+# mu = 0.3) serial, and decomposed with METIS on 2 and 4 ranks (4 with
+# --oversubscribe on this 2-core machine).  On 4 ranks the contact patch is
+# split across processors, some hold no contact face, and patch points lie
+# on processor boundaries.  The force history (every column, every step) and
+# the reconstructed D at the end must equal the serial run's to 1e-7
+# relative: each run stops its outer iterations when the D residual is below
+# 1e-8, and decomposed linear solvers reach that point by different paths,
+# so the runs agree to about that residual, not to round-off.
+check_parallel()
+{
+    sed -i "s/DRAG/1e-3/" 0/D
+    foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || return 1
+    local d ok=0 summary=""
+    for d in 1 2 4
+    do
+        mkdir np$d && cp -r 0 constant system np$d/
+        nagata_solve np$d $d || return 1
+    done
+    local empty split
+    empty=$(for i in 0 1 2 3; do awk '/^ *bottom$/ { f = 1 } f && /nFaces/ { print $2 + 0; exit }' \
+        np4/processor$i/constant/polyMesh/boundary; done | grep -c '^0$')
+    split=$((4 - empty))
+    echo "4 ranks: the contact patch on $split processors, $empty without contact faces"
+    [ "$split" -ge 2 ] && [ "$empty" -ge 1 ] || { echo "FAIL: the decomposition does not split the contact patch with an empty processor"; ok=1; }
+    for d in 2 4
+    do
+        local f D line
+        f=$(paste -d' ' <(force_columns np1/postProcessing/contact/0/bottom.dat) \
+            <(force_columns np$d/postProcessing/contact/0/bottom.dat) | max_rel_diff)
+        D=$(paste -d' ' <(field_values np1/6/D) <(field_values np$d/6/D) | max_rel_diff)
+        line="$d ranks: force history differs from serial by $f, D by $D (relative)"
+        echo "$line"
+        within "$f" 0 1e-7 && within "$D" 0 1e-7 || { echo "FAIL: $line (limit 1e-7)"; ok=1; }
+        summary="$summary $line;"
+    done
+    echo "$summary"
+    return $ok
+}
+
+# Exact restarts in parallel (issue 5).  (a) The 2-rank run of the sliding
+# block stopped at t = 3 (written), continued from the processor folders to
+# t = 6 and reconstructed: forces and D at t = 6 equal the uninterrupted
+# 2-rank run's to 1e-10 relative.  (b) The block dragged by only 2 um, which
+# stays stuck, so that its tangential traction is all friction history: run
+# serial to t = 3, decomposePar of that time, continued on 2 ranks,
+# reconstructPar: the same as the serial run to t = 6 to 1e-7 (the
+# serial/parallel tolerance of check_parallel); a history lost in
+# decomposePar would show here.
+check_parallel_restart()
+{
+    foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || return 1
+    local ok=0 f D line summary=""
+    # (a)
+    mkdir full half
+    cp -r 0 constant system full/ && sed -i "s/DRAG/1e-3/" full/0/D
+    cp -r full/0 constant system half/
+    nagata_solve full 2 || return 1
+    foamDictionary -entry endTime -set 3 half/system/controlDict > /dev/null
+    nagata_solve half 2 || return 1
+    foamDictionary -entry endTime -set 6 half/system/controlDict > /dev/null
+    foamDictionary -entry startFrom -set latestTime half/system/controlDict > /dev/null
+    nagata_solve half 2 restart || return 1
+    f=$(paste -d' ' <(tail -n 1 full/postProcessing/contact/0/bottom.dat | force_columns /dev/stdin) \
+        <(tail -n 1 half/postProcessing/contact/3/bottom.dat | force_columns /dev/stdin) | max_rel_diff)
+    D=$(paste -d' ' <(field_values full/6/D) <(field_values half/6/D) | max_rel_diff)
+    line="2 ranks stopped at t = 3 and restarted: forces differ by $f, D by $D"
+    echo "$line"
+    within "$f" 0 1e-10 && within "$D" 0 1e-10 || { echo "FAIL: $line (limit 1e-10)"; ok=1; }
+    summary="$line;"
+    # (b)
+    mkdir stuck stuckHalf
+    cp -r 0 constant system stuck/ && sed -i "s/DRAG/2e-6/" stuck/0/D
+    cp -r stuck/0 constant system stuckHalf/
+    nagata_solve stuck 1 || return 1
+    foamDictionary -entry endTime -set 3 stuckHalf/system/controlDict > /dev/null
+    nagata_solve stuckHalf 1 || return 1
+    foamDictionary -entry endTime -set 6 stuckHalf/system/controlDict > /dev/null
+    foamDictionary -entry startFrom -set latestTime stuckHalf/system/controlDict > /dev/null
+    printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod metis;\n' \
+        > stuckHalf/system/decomposeParDict
+    (cd stuckHalf && decomposePar -latestTime > log.decomposePar 2>&1) || { tail -n 20 stuckHalf/log.decomposePar; return 1; }
+    mv stuckHalf/postProcessing stuckHalf/postProcessing.serial
+    nagata_solve stuckHalf 2 restart || return 1
+    f=$(paste -d' ' <(tail -n 1 stuck/postProcessing/contact/0/bottom.dat | force_columns /dev/stdin) \
+        <(tail -n 1 stuckHalf/postProcessing/contact/3/bottom.dat | force_columns /dev/stdin) | max_rel_diff)
+    D=$(paste -d' ' <(field_values stuck/6/D) <(field_values stuckHalf/6/D) | max_rel_diff)
+    line="stuck block serial to t = 3, decomposePar, 2 ranks to t = 6, reconstructPar: forces differ from serial by $f, D by $D"
+    echo "$line"
+    within "$f" 0 1e-7 && within "$D" 0 1e-7 || { echo "FAIL: $line (limit 1e-7)"; ok=1; }
+    echo "$summary $line"
+    return $ok
 }
 
 # The core's unit tests again under AddressSanitizer (with leak detection)
