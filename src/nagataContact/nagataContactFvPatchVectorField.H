@@ -39,8 +39,17 @@ Description
 
     The state of the last converged time step (tangential traction and the
     body point in the tool's frame: the friction history) and the contact
-    traction are patch fields written with D, so a restart continues
-    exactly and decomposePar/reconstructPar carry them.
+    traction are patch fields written with D (contactTraction,
+    contactTangentialTraction, contactPosition, contactActive), with the
+    condition's last coefficients (refValue, refGradient, valueFraction), so
+    a restart continues where the run stopped and decomposePar/
+    reconstructPar carry them.
+
+    The surface file is read by OpenFOAM's triSurface reader (any format it
+    knows; STL files are checked first for what that reader cannot report:
+    truncated binary files, binary bytes in ASCII ones, non-finite binary
+    coordinates).  Triangles oriented against their neighbours are flipped
+    with a warning; other defects stop with an error naming the triangle.
 
     One log line per time step (for the step just converged, printed when
     the next one starts): active faces/faces, max penetration, normal and
