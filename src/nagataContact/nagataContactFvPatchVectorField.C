@@ -208,6 +208,7 @@ void Foam::nagataContactFvPatchVectorField::project
 
 void Foam::nagataContactFvPatchVectorField::beginTimeStep()
 {
+    iterations_ = 0;
     if (timeIndex_ >= 0)
     {
         summary s = summary_;
@@ -258,6 +259,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     openCount_(p.size(), 0),
     omega_(0.5),
     timeIndex_(-1),
+    iterations_(0),
     warned_(false)
 {
     refValue() = Zero;
@@ -339,6 +341,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     openCount_(p.size(), 0),
     omega_(ptf.omega_),
     timeIndex_(ptf.timeIndex_),
+    iterations_(ptf.iterations_),
     warned_(ptf.warned_)
 {}
 
@@ -373,6 +376,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
+    iterations_(ptf.iterations_),
     summary_(ptf.summary_),
     warned_(ptf.warned_)
 {}
@@ -409,6 +413,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
+    iterations_(ptf.iterations_),
     summary_(ptf.summary_),
     warned_(ptf.warned_)
 {}
@@ -465,6 +470,21 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     if (db().time().timeIndex() != timeIndex_)
     {
         beginTimeStep();
+    }
+    // The solver's last allowed outer iteration of this step: D has not
+    // converged before it, so the contact may not have settled
+    const label nCorr =
+        patch().boundaryMesh().mesh().solutionDict()
+       .subOrEmptyDict("stressAnalysis").getOrDefault<label>("nCorrectors", -1);
+    if (++iterations_ == nCorr && nCorr > 1)
+    {
+        WarningInFunction
+            << "nagataContact " << patch().name() << ": time step t = "
+            << db().time().value() << " reached the last of the " << nCorr
+            << " outer iterations stressAnalysis nCorrectors allows without D"
+            << " converging: the contact may not have settled. Lower"
+            << " penaltyScale, raise nCorrectors, or see the README's"
+            << " Troubleshooting" << endl;
     }
 
     // Material, as tractionDisplacement reads it

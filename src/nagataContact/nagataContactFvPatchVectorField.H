@@ -189,6 +189,8 @@ private:
         scalar omega_;
         labelList warmPatch_;
         label timeIndex_;
+        //- Outer iterations (updateCoeffs calls) of the current time step
+        label iterations_;
         summary summary_;
         bool warned_;
 

@@ -621,6 +621,116 @@ check_parallel_restart()
     return $ok
 }
 
+# The extremes (issue 4, reduced for CI): the sliding block (mu = 0.3,
+# pressed 10 um, dragged 1 mm over 5 steps, here the first 3 steps) with
+# one setting pushed to its end per run.  Every run must end normally,
+# write no NaN or Inf, keep |Ft| <= mu Fn with a positive normal force (to
+# 1e-5: sliding faces' tangential traction is relaxed explicitly and lags
+# the pressure by the outer-iteration tolerance; relaxationFactor 0.01
+# ends 3.2e-6 above mu), and
+# either converge each step (D residual 1e-8 before nCorrectors) or say that
+# it did not: penaltyScale 1e4 and 1e6 crawl with friction (1e4: residual
+# 1e-5 after 7000 outer iterations of the first step), so they run with
+# nCorrectors 300 and must print the condition's warning.  Also: the block
+# dragged 4 mm past the edge of a plane that ends under it (faces leave the
+# surface: fewer active faces, no failure), and the plane built with a
+# sliver (aspect 2.5e-6) right under the face centres (the two-triangle
+# plane's force to 1e-8).  Near-antiparallel normals and coarse surfaces
+# are covered by the core tests and the compressed tube (26 triangles).
+check_extremes()
+{
+    foamDictionary -entry endTime -set 3 system/controlDict > /dev/null
+    foamDictionary -entry writeInterval -set 3 system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || return 1
+    local ok=0 n=0
+    # run name drag mu entry=value...: one variant, its figures on one line
+    run()
+    {
+        local name="$1" drag="$2" mu="$3" ncorr=20000
+        shift 3
+        rm -rf "$name" && mkdir "$name" && cp -r 0 constant system "$name"/
+        if [ "${1%%=*}" = nCorrectors ]
+        then
+            ncorr="${1#*=}"
+            shift
+            foamDictionary -entry stressAnalysis.nCorrectors -set "$ncorr" "$name/system/fvSolution" > /dev/null
+        fi
+        sed -i "s/DRAG/$drag/" "$name/0/D"
+        foamDictionary -entry boundaryField.bottom.frictionCoeff -set "$mu" "$name/0/D" > /dev/null
+        local kv
+        for kv in "$@"
+        do
+            foamDictionary -entry "${kv%%=*}" -set "${kv#*=}" "$name/0/D" > /dev/null
+        done
+        [ -f "surface.$name.stl" ] && cp "surface.$name.stl" "$name/constant/triSurface/plane.stl"
+        n=$((n + 1))
+        (cd "$name" && solidDisplacementFoam > log.solidDisplacementFoam 2>&1)
+        local status=$?
+        if [ "$status" != 0 ]
+        then
+            echo "FAIL: $name: exit status $status"; tail -n 8 "$name/log.solidDisplacementFoam"; ok=1; return
+        fi
+        if grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' "$name/postProcessing/contact/0/bottom.dat" "$name/3/D"
+        then
+            echo "FAIL: $name: NaN or Inf in the output"; ok=1; return
+        fi
+        # outer iterations per step (a step that hits nCorrectors = 20000 did not converge)
+        local iters
+        iters=$(awk '/^Iteration:/ { if (c) printf "%d ", c; c = 0 } /Solving for Dx/ { c++ } END { printf "%d", c }' \
+            "$name/log.solidDisplacementFoam")
+        local warned
+        warned=$(grep -c 'outer iterations stressAnalysis nCorrectors allows without D converging' \
+            "$name/log.solidDisplacementFoam")
+        awk -v name="$name" -v mu="$mu" -v iters="$iters" -v ncorr=$ncorr -v warned=$warned '!/^#/ {
+                fn = sqrt($5^2 + $6^2); ft = sqrt($8^2 + $9^2); act = $13; pen = $12
+                if (!(fn > 0) || ft > mu*fn*(1 + 1e-5) + 1e-12) bad = 1
+            }
+            END {
+                unconverged = 0
+                split(iters, it, " "); for (i in it) if (it[i] >= ncorr) unconverged++
+                if (unconverged != warned) bad = 1
+                printf "%s: Fn %.6g, Ft/Fn %.4f, max penetration %.3g m, %d active faces, outer iterations per step %s%s%s\n", name, fn, (fn > 0 ? ft/fn : 0), pen, act, iters, unconverged ? sprintf(" (%d steps at nCorrectors %d, %d warned)", unconverged, ncorr, warned) : "", bad ? "  FAIL" : ""
+                exit bad
+            }' "$name/postProcessing/contact/0/bottom.dat" || ok=1
+    }
+    run penalty1e-3 1e-3 0.3 boundaryField.bottom.penaltyScale=1e-3
+    run penalty1e4 1e-3 0.3 nCorrectors=300 boundaryField.bottom.penaltyScale=1e4
+    run penalty1e6 1e-3 0.3 nCorrectors=300 boundaryField.bottom.penaltyScale=1e6
+    run relax0.01 1e-3 0.3 boundaryField.bottom.relaxationFactor=0.01
+    run relax1 1e-3 0.3 boundaryField.bottom.relaxationFactor=1
+    run mu0 1e-3 0
+    run mu1 1e-3 1
+    # a plane ending at x = 3 mm under the block (x from -5 to 5 mm), dragged 4 mm
+    sed 's/vertex 0\.02 /vertex 0.003 /' constant/triSurface/plane.stl > surface.slideOff.stl
+    run slideOff 4e-3 0.3
+    # the plane with a sliver (height 1e-7 m over 0.04 m) along z = 0.5 mm, the
+    # face centres' z; corners A B C D, E F at z = 0.5 mm, G on the sliver's tip
+    awk 'function v(x, z) { printf "      vertex %s 0 %s\n", x, z }
+        function t(a, b, c) { printf "  facet normal 0 1 0\n    outer loop\n"; v(X[a], Z[a]); v(X[b], Z[b]); v(X[c], Z[c]); printf "    endloop\n  endfacet\n" }
+        BEGIN {
+            split("A B C D E F G", k, " ")
+            split("-0.02 0.02 0.02 -0.02 -0.02 0.02 0", xs, " "); split("-0.01 -0.01 0.02 0.02 0.0005 0.0005 0.0005001", zs, " ")
+            for (i = 1; i <= 7; i++) { X[k[i]] = xs[i]; Z[k[i]] = zs[i] }
+            print "solid plane"
+            t("A", "F", "B"); t("A", "E", "F"); t("E", "G", "F"); t("E", "D", "G"); t("G", "D", "C"); t("G", "C", "F")
+            print "endsolid plane"
+        }' > surface.sliver.stl
+    run sliver 1e-3 0.3
+    run plane 1e-3 0.3
+    local act0 act1
+    act0=$(awk '!/^#/ { print $13; exit }' slideOff/postProcessing/contact/0/bottom.dat)
+    act1=$(awk '!/^#/ { a = $13 } END { print a }' slideOff/postProcessing/contact/0/bottom.dat)
+    echo "slideOff: active faces $act0 -> $act1 as the block leaves the plane"
+    [ "$act1" -lt "$act0" ] || { echo "FAIL: slideOff: the block did not leave the plane"; ok=1; }
+    local f
+    f=$(paste -d' ' <(force_columns plane/postProcessing/contact/0/bottom.dat) \
+        <(force_columns sliver/postProcessing/contact/0/bottom.dat) | max_rel_diff)
+    echo "sliver plane: forces differ from the two-triangle plane by $f relative"
+    within "$f" 0 1e-8 || { echo "FAIL: sliver plane force differs by $f (limit 1e-8)"; ok=1; }
+    [ "$ok" = 0 ] && echo "$n extreme runs: each converged or warned that it did not, finite, |Ft| <= mu Fn; slide-off and sliver fine"
+    return $ok
+}
+
 # The core's unit tests again under AddressSanitizer (with leak detection)
 # and UndefinedBehaviorSanitizer (issue 5): built straight with gcc, every
 # test must pass and the sanitizers report nothing.
