@@ -769,8 +769,9 @@ check_fuzz()
     echo "fuzzed 60 s: $(sed -n 's/^stat::number_of_executed_units: *//p' log.fuzz) executions, no failure"
 }
 
-# valgrind (issue 5): the partial-contact case with friction for 5 outer
-# iterations under memcheck: no error, nothing definitely lost.
+# valgrind (issue 5): the partial-contact case with friction, and the
+# compressedTube tutorial (mesh B, Nagata), each for 5 outer iterations
+# under memcheck: no error, nothing definitely lost.
 check_valgrind()
 {
     mkdir -p constant/triSurface
@@ -778,10 +779,27 @@ check_valgrind()
     blockMesh > log.blockMesh 2>&1 || return 1
     foamDictionary -entry stressAnalysis.nCorrectors -set 5 system/fvSolution > /dev/null
     foamDictionary -entry boundaryField.top.frictionCoeff -set 0.2 0/D > /dev/null
-    valgrind --error-exitcode=3 --errors-for-leak-kinds=definite --leak-check=full \
-        solidDisplacementFoam > log.valgrind 2>&1
-    local status=$?
-    grep -E 'ERROR SUMMARY|definitely lost' log.valgrind | sed 's/^==[0-9]*== *//'
-    [ "$status" = 0 ] || { grep -E -A8 'Invalid|uninitialised|definitely lost in' log.valgrind | head -n 30; return 1; }
-    echo "valgrind: $(sed -n 's/.*ERROR SUMMARY: \([0-9]*\) errors.*/\1/p' log.valgrind) errors, nothing definitely lost"
+    cp -r "$top/tutorials/compressedTube" tube && (cd tube && ./Allclean > /dev/null)
+    mkdir -p tube/constant/triSurface
+    awk -f tube/makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 \
+        > tube/constant/triSurface/rigidTube.stl
+    foamDictionary -entry stressAnalysis.nCorrectors -set 5 tube/system/fvSolution > /dev/null
+    (cd tube && blockMesh > log.blockMesh 2>&1) || return 1
+    local dir status ok=0 summary=""
+    for dir in . tube
+    do
+        (cd $dir && valgrind --error-exitcode=3 --errors-for-leak-kinds=definite --leak-check=full \
+            --suppressions="$top/tests/valgrind/openfoam-v1912.supp" \
+            solidDisplacementFoam > log.valgrind 2>&1)
+        status=$?
+        grep -E 'ERROR SUMMARY|definitely lost' $dir/log.valgrind | sed 's/^==[0-9]*== *//'
+        if [ "$status" != 0 ]
+        then
+            grep -E -A8 'Invalid|uninitialised|definitely lost in' $dir/log.valgrind | head -n 30
+            ok=1
+        fi
+        summary="$summary $([ $dir = . ] && echo partialContact || echo compressedTube): $(sed -n 's/.*ERROR SUMMARY: \([0-9]*\) errors.*/\1/p' $dir/log.valgrind) errors;"
+    done
+    [ "$ok" = 0 ] && echo "valgrind:$summary nothing definitely lost"
+    return $ok
 }
