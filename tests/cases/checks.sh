@@ -44,6 +44,28 @@ force_columns()
     awk '!/^#/ { for (i = 2; i <= 10; i++) print $i }' "$1"
 }
 
+# expect_fatal log status what pattern...: a run that must have stopped with
+# a FatalError (non-zero exit, no crash: no signal) printing every pattern
+expect_fatal()
+{
+    local log="$1" status="$2" what="$3" pattern
+    shift 3
+    if [ "$status" = 0 ] || [ "$status" -gt 128 ]
+    then
+        echo "FAIL: $what: exit status $status (expected a FatalError, no crash)"
+        tail -n 5 "$log"
+        return 1
+    fi
+    for pattern in "$@"
+    do
+        grep -q -- "$pattern" "$log" || {
+            echo "FAIL: $what: no '$pattern' in the message:"
+            grep -A4 'FATAL' "$log"
+            return 1
+        }
+    done
+}
+
 # within value lo hi: lo <= value <= hi
 within()
 {
@@ -166,22 +188,7 @@ check_bad_input()
         solidDisplacementFoam > log.bad 2>&1
         status=$?
         n=$((n + 1))
-        if [ "$status" = 0 ] || [ "$status" -gt 128 ]
-        then
-            echo "FAIL: $entry = $value: exit status $status (expected a FatalError, no crash)"
-            ok=1
-            return
-        fi
-        local pattern
-        for pattern in "$@"
-        do
-            grep -q -- "$pattern" log.bad || {
-                echo "FAIL: $entry = $value: no '$pattern' in the message:"
-                grep -A4 'FATAL' log.bad
-                ok=1
-                return
-            }
-        done
+        expect_fatal log.bad $status "$entry = $value" "$@" || { ok=1; return; }
         echo "$entry = $value: $(grep -m1 -E 'keyword|function object|surface file' log.bad | sed 's/^ *//')"
     }
     expect surfaceModel smooth "keyword surfaceModel" "smooth" "allowed values" "nagata" "flat"
@@ -244,13 +251,11 @@ EOF_P
         $solver > log.$solver 2>&1
         local status=$?
         n=$((n + 1))
-        if [ "$status" = 0 ] || [ "$status" -gt 128 ] || ! grep -q "$pattern" log.$solver
+        if expect_fatal log.$solver $status $solver "$pattern"
         then
-            echo "FAIL: $solver: exit status $status, expected '$pattern':"
-            grep -A4 'FATAL' log.$solver
-            ok=1
-        else
             echo "$solver: $(grep -m1 "$pattern" log.$solver | sed 's/^ *//')"
+        else
+            ok=1
         fi
     done
     [ "$ok" = 0 ] && echo "$n bad inputs, each stopped with a message naming it; inverted normals warned"
@@ -301,22 +306,7 @@ check_bad_surface()
         solidDisplacementFoam > log.$file 2>&1
         status=$?
         n=$((n + 1))
-        if [ "$status" = 0 ] || [ "$status" -gt 128 ]
-        then
-            echo "FAIL: $file: exit status $status (expected a FatalIOError, no crash)"
-            tail -n 5 log.$file
-            ok=1
-            return
-        fi
-        for pattern in "rigidTube.stl" "$@"
-        do
-            grep -q -- "$pattern" log.$file || {
-                echo "FAIL: $file: no '$pattern' in the message:"
-                grep -A4 'FATAL' log.$file
-                ok=1
-                return
-            }
-        done
+        expect_fatal log.$file $status "$file" "rigidTube.stl" "$@" || { ok=1; return; }
         echo "$file: $(grep -A1 -m1 'FATAL' log.$file | tail -n 1 | cut -c1-160)"
     }
     expect empty.stl "is empty"
