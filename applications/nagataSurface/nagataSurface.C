@@ -79,47 +79,29 @@ int main(int argc, char *argv[])
     ng_surface_info info;
     ng_surface* surf = nagataRigidSurface::build(tri, file, cfg, dict, info);
 
-    // Distance between flat and Nagata, and the refined surface
-    pointField pts;
-    DynamicList<labelledTri> faces;
-    DynamicList<point> points;
+    // The refined surface, and its distance to the flat triangles at the
+    // same local coordinates
+    const triSurface refined(nagataRigidSurface::refined(surf, n));
     scalar maxDist = 0, sumDist = 0;
-    label nSamples = 0;
+    label k = 0;
     forAll(tri, t)
     {
         const point& a = tri.points()[tri[t][0]];
         const point& b = tri.points()[tri[t][1]];
         const point& c = tri.points()[tri[t][2]];
-        const label base = points.size();
         for (label i = 0; i <= n; ++i)
         {
             for (label j = 0; j <= i; ++j)
             {
                 const scalar eta = scalar(i)/n, zeta = scalar(j)/n;
-                double x[3];
-                ng_patch_point(surf, t, eta, zeta, x);
-                const point p(x[0], x[1], x[2]);
                 const point flat = a*(1 - eta) + b*(eta - zeta) + c*zeta;
-                maxDist = max(maxDist, mag(p - flat));
-                sumDist += mag(p - flat);
-                ++nSamples;
-                points.append(p);
-            }
-        }
-        // grid point (i, j) sits at base + i(i+1)/2 + j
-        auto at = [base](label i, label j) { return base + i*(i + 1)/2 + j; };
-        for (label i = 0; i < n; ++i)
-        {
-            for (label j = 0; j <= i; ++j)
-            {
-                faces.append(labelledTri(at(i, j), at(i + 1, j), at(i + 1, j + 1), 0));
-                if (j < i)
-                {
-                    faces.append(labelledTri(at(i, j), at(i + 1, j + 1), at(i, j + 1), 0));
-                }
+                const scalar d = mag(refined.points()[k++] - flat);
+                maxDist = max(maxDist, d);
+                sumDist += d;
             }
         }
     }
+    const label nSamples = k;
 
     Info<< "surface " << file << nl
         << "    triangles      " << tri.size() << nl
@@ -139,7 +121,6 @@ int main(int argc, char *argv[])
     (
         args.getOrDefault<word>("output", file.nameLessExt() + "_smoothed")
     );
-    const triSurface refined(faces, pointField(points));
     refined.write(output + ".vtk");
     refined.write(output + ".stl");
     Info<< "wrote " << output << ".vtk and " << output << ".stl ("

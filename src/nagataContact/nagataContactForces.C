@@ -6,6 +6,9 @@
 #include "nagataContactFvPatchVectorField.H"
 #include "volFields.H"
 #include "addToRunTimeSelectionTable.H"
+#include "volPointInterpolation.H"
+#include "ListListOps.H"
+#include "triSurface.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -127,6 +130,132 @@ void Foam::functionObjects::nagataContactForces::writeProfile
     }
 }
 
+// The moved tool: the refined smoothed surface through the tool's current
+// placement.  The deformed patch: its points moved by D interpolated to the
+// points, its faces with the contact fields; gathered over processors, the
+// master writes both.
+void Foam::functionObjects::nagataContactForces::writeVTK
+(
+    const label patchi
+) const
+{
+    const volVectorField& D = lookupObject<volVectorField>(fieldName_);
+    const nagataContactFvPatchVectorField& bc =
+        refCast<const nagataContactFvPatchVectorField>(D.boundaryField()[patchi]);
+    const fvPatch& p = bc.patch();
+    const word name(p.name());
+
+    // the patch, deformed, and its fields
+    const pointVectorField pointD(volPointInterpolation::New(mesh_).interpolate(D));
+    const labelList& meshPoints = p.patch().meshPoints();
+    const label me = Pstream::myProcNo(), np = Pstream::nProcs();
+    List<pointField> pts(np);
+    List<faceList> faces(np);
+    List<scalarField> gap(np), pressure(np), active(np), stick(np);
+    List<vectorField> traction(np);
+    pts[me] = p.patch().localPoints() + vectorField(pointD.primitiveField(), meshPoints);
+    faces[me] = p.patch().localFaces();
+    const vectorField n(p.nf());
+    const scalar mu = bc.frictionCoeff();
+    gap[me] = bc.gap();
+    traction[me] = bc.traction();
+    pressure[me] = -(bc.traction() & n);
+    active[me] = bc.active();
+    stick[me].setSize(p.size(), 0);
+    forAll(stick[me], i)
+    {
+        const scalar pn = pressure[me][i];
+        const vector tt = bc.traction()[i] + pn*n[i];
+        stick[me][i] =
+            active[me][i] > 0.5 && mu > 0 && pn > 0 && mag(tt) < (1 - 1e-6)*mu*pn;
+    }
+    Pstream::gatherList(pts);
+    Pstream::gatherList(faces);
+    Pstream::gatherList(gap);
+    Pstream::gatherList(pressure);
+    Pstream::gatherList(active);
+    Pstream::gatherList(stick);
+    Pstream::gatherList(traction);
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const fileName dir(baseTimeDir());
+    mkDir(dir);
+
+    // the tool
+    triSurface tool(nagataRigidSurface::refined(bc.rigidSurface().surface(), vtkRefine_));
+    const septernion placement(bc.toolTransformation());
+    pointField moved(tool.points());
+    for (point& x : moved)
+    {
+        x = placement.transformPoint(x);
+    }
+    tool.movePoints(moved);
+    tool.write(dir/(name + "_tool.vtk"));
+
+    // the patch
+    const pointField allPoints(ListListOps::combine<pointField>(pts, accessOp<pointField>()));
+    label nFaces = 0, nEntries = 0;
+    forAll(faces, proci)
+    {
+        nFaces += faces[proci].size();
+        for (const face& f : faces[proci])
+        {
+            nEntries += f.size() + 1;
+        }
+    }
+    OFstream os(dir/(name + "_contact.vtk"));
+    os.precision(10);
+    os  << "# vtk DataFile Version 2.0" << nl
+        << "nagataContact patch " << name << " at t = " << time_.value() << nl
+        << "ASCII" << nl << "DATASET POLYDATA" << nl
+        << "POINTS " << allPoints.size() << " double" << nl;
+    for (const point& x : allPoints)
+    {
+        os  << x.x() << ' ' << x.y() << ' ' << x.z() << nl;
+    }
+    os  << "POLYGONS " << nFaces << ' ' << nEntries << nl;
+    label offset = 0;
+    forAll(faces, proci)
+    {
+        for (const face& f : faces[proci])
+        {
+            os  << f.size();
+            for (const label v : f)
+            {
+                os  << ' ' << v + offset;
+            }
+            os  << nl;
+        }
+        offset += pts[proci].size();
+    }
+    os  << "CELL_DATA " << nFaces << nl;
+    const auto scalars = [&](const char* what, const List<scalarField>& f)
+    {
+        os  << "SCALARS " << what << " double 1" << nl << "LOOKUP_TABLE default" << nl;
+        forAll(f, proci)
+        {
+            for (const scalar x : f[proci])
+            {
+                os  << x << nl;
+            }
+        }
+    };
+    scalars("gap", gap);
+    scalars("pressure", pressure);
+    scalars("active", active);
+    scalars("stick", stick);
+    os  << "VECTORS traction double" << nl;
+    forAll(traction, proci)
+    {
+        for (const vector& t : traction[proci])
+        {
+            os  << t.x() << ' ' << t.y() << ' ' << t.z() << nl;
+        }
+    }
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -140,7 +269,9 @@ Foam::functionObjects::nagataContactForces::nagataContactForces
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name, typeName, dict),
     fieldName_("D"),
-    writeFields_(false)
+    writeFields_(false),
+    writeVTK_(false),
+    vtkRefine_(4)
 {
     read(dict);
 }
@@ -155,6 +286,14 @@ bool Foam::functionObjects::nagataContactForces::read(const dictionary& dict)
     fieldName_ = dict.getOrDefault<word>("field", "D");
     patchNames_ = dict.getOrDefault<wordRes>("patches", wordRes());
     writeFields_ = dict.getOrDefault<bool>("writeFields", false);
+    writeVTK_ = dict.getOrDefault<bool>("writeVTK", false);
+    vtkRefine_ = dict.getOrDefault<label>("vtkRefine", 4);
+    if (vtkRefine_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "function object " << name() << ": keyword vtkRefine: "
+            << vtkRefine_ << " must be at least 1" << nl << exit(FatalIOError);
+    }
     patchIDs_.clear();
     files_.clear();
     return true;
@@ -206,11 +345,15 @@ bool Foam::functionObjects::nagataContactForces::execute()
 
 bool Foam::functionObjects::nagataContactForces::write()
 {
-    if (writeFields_)
+    for (const label patchi : patchIDs_)
     {
-        for (const label patchi : patchIDs_)
+        if (writeFields_)
         {
             writeProfile(patchi);
+        }
+        if (writeVTK_)
+        {
+            writeVTK(patchi);
         }
     }
     return true;

@@ -25,6 +25,14 @@ Description
     (x y z of the face centre, nx ny nz of the face, gap, pressure, traction
     tx ty tz, active, area), gathered over processors.
 
+    With writeVTK true, at the function object's write times (writeControl;
+    OpenFOAM's default is every time step), for ParaView (legacy VTK):
+    postProcessing/<name>/<time>/<patch>_tool.vtk, the smoothed rigid surface
+    where surfaceMotion has moved it, each patch sampled vtkRefine times per
+    edge; and <patch>_contact.vtk, the deformed contact patch with the face
+    fields gap, pressure, traction, active and stick (1: sticking, 0: sliding
+    or open).
+
 Usage
     \table
         Property    | Description                                | Required | Default
@@ -33,6 +41,8 @@ Usage
         patches     | patch names or regular expressions         | no       | every nagataContact patch
         field       | the displacement field                     | no       | D
         writeFields | also write the per-face profile            | no       | false
+        writeVTK    | also write the tool and the contact patch as VTK | no | false
+        vtkRefine   | samples per tool triangle edge, >= 1       | no       | 4
     \endtable
 
     \verbatim
@@ -84,6 +94,12 @@ class nagataContactForces
         //- Write the per-face profile at write times
         bool writeFields_;
 
+        //- Write the moved tool and the contact patch as VTK at write times
+        bool writeVTK_;
+
+        //- Samples per tool triangle edge in the VTK output
+        label vtkRefine_;
+
         //- Selected patches
         labelList patchIDs_;
 
@@ -98,6 +114,9 @@ class nagataContactForces
 
         //- Write the per-face profile of one patch
         void writeProfile(const label patchi) const;
+
+        //- Write the moved tool and the deformed patch of one patch as VTK
+        void writeVTK(const label patchi) const;
 
 
 public:
@@ -130,7 +149,8 @@ public:
         //- Append the row of this time step
         virtual bool execute();
 
-        //- Per-face profile at write times (writeFields true)
+        //- Per-face profile and VTK files at write times (writeFields,
+        //- writeVTK true)
         virtual bool write();
 };
 

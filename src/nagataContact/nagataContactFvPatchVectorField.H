@@ -303,6 +303,24 @@ public:
             return summary_;
         }
 
+        //- The rigid surface, in its own frame
+        const nagataRigidSurface& rigidSurface() const
+        {
+            return surface();
+        }
+
+        //- Where surfaceMotion has moved the tool to (identity without)
+        septernion toolTransformation() const
+        {
+            return motion_.valid() ? motion_->transformation() : septernion::I;
+        }
+
+        //- Coulomb coefficient
+        scalar frictionCoeff() const
+        {
+            return frictionCoeff_;
+        }
+
         // Mapping
 
             virtual void autoMap(const fvPatchFieldMapper&);

@@ -386,6 +386,45 @@ ng_surface* Foam::nagataRigidSurface::build
 }
 
 
+Foam::triSurface Foam::nagataRigidSurface::refined
+(
+    const ng_surface* surf,
+    const label n
+)
+{
+    const label nt = label(ng_surface_n_triangles(surf));
+    pointField points(nt*(n + 1)*(n + 2)/2);
+    List<labelledTri> faces(nt*n*n);
+    label np = 0, nf = 0;
+    for (label t = 0; t < nt; ++t)
+    {
+        const label base = np;
+        for (label i = 0; i <= n; ++i)
+        {
+            for (label j = 0; j <= i; ++j)
+            {
+                double x[3];
+                ng_patch_point(surf, t, scalar(i)/n, scalar(j)/n, x);
+                points[np++] = point(x[0], x[1], x[2]);
+            }
+        }
+        const auto at = [base](label i, label j) { return base + i*(i + 1)/2 + j; };
+        for (label i = 0; i < n; ++i)
+        {
+            for (label j = 0; j <= i; ++j)
+            {
+                faces[nf++] = labelledTri(at(i, j), at(i + 1, j), at(i + 1, j + 1), 0);
+                if (j < i)
+                {
+                    faces[nf++] = labelledTri(at(i, j), at(i + 1, j + 1), at(i, j + 1), 0);
+                }
+            }
+        }
+    }
+    return triSurface(faces, points);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::nagataRigidSurface::nagataRigidSurface

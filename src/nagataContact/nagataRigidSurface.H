@@ -128,6 +128,12 @@ public:
             ng_surface_info& info
         );
 
+        //- The smoothed surface sampled n times along each triangle edge:
+        //- n^2 flat triangles per patch; grid point (i, j), j <= i, of
+        //- triangle t is point t(n+1)(n+2)/2 + i(i+1)/2 + j, at the local
+        //- coordinates (i/n, j/n)
+        static triSurface refined(const ng_surface* surf, const label n);
+
         //- Word-valued keyword checked against the allowed words:
         //- FatalIOError naming keyword, value and the allowed values
         static label readChoice

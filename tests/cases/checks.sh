@@ -465,8 +465,18 @@ check_moving_tool()
     sed -i "s/DRAG/0/" 0/D
     foamDictionary -entry boundaryField.bottom.surfaceMotion \
         -set "{ solidBodyMotionFunction linearMotion; velocity (2e-4 0 0); }" 0/D > /dev/null
+    foamDictionary -entry functions.contact.writeVTK -set true system/controlDict > /dev/null
     blockMesh > log.blockMesh 2>&1 && solidDisplacementFoam > log.solidDisplacementFoam 2>&1 \
         || { tail -n 20 log.solidDisplacementFoam; return 1; }
+    # the function object's VTK files at t = 6: the tool moved by 6 x 2e-4 m
+    # (its first corner from x = -0.02 to -0.0188; float output), the
+    # deformed patch with its 20 faces and their fields
+    local tool=postProcessing/contact/6/bottom_tool.vtk contact=postProcessing/contact/6/bottom_contact.vtk
+    awk '/^POINTS/ { getline; x = $1; exit } END { printf "VTK: tool corner at x = %.9g (expected -0.0188)\n", x; exit !(x > -0.0188 - 1e-8 && x < -0.0188 + 1e-8) }' $tool \
+        || { echo "FAIL: the moved tool in $tool"; return 1; }
+    grep -q '^POLYGONS 20 ' $contact && grep -q '^CELL_DATA 20' $contact \
+        && grep -q '^SCALARS stick' $contact && grep -q '^VECTORS traction' $contact \
+        || { echo "FAIL: $contact lacks the 20 faces or their fields"; return 1; }
     [ "$(grep -c 'nagataContact: surface plane.stl' log.solidDisplacementFoam)" = 1 ] \
         || { echo "FAIL: the surface was built more than once"; return 1; }
     awk -v mu=0.3 '!/^#/ { n++; fx[n] = $8; fn[n] = sqrt($5^2 + $6^2) }
