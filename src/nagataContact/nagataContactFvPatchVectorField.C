@@ -11,6 +11,8 @@
 #include "Time.H"
 #include "boundBox.H"
 
+#include <chrono>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -219,8 +221,11 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
             << ", Fn " << mag(s.normalForce) << ", Ft " << mag(s.tangentialForce)
             << ", Newton mean "
             << (s.projected ? scalar(s.newtonSum)/s.projected : 0)
-            << " max " << s.newtonMax << ", failed " << s.failed << endl;
+            << " max " << s.newtonMax << ", failed " << s.failed
+            << ", condition " << returnReduce(seconds_, maxOp<scalar>())
+            << " s" << endl;
     }
+    seconds_ = 0;
     tractionTOld_ = tractionT_;
     positionOld_ = position_;
     activeOld_ = active_;
@@ -260,6 +265,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     omega_(0.5),
     timeIndex_(-1),
     iterations_(0),
+    seconds_(0),
     warned_(false)
 {
     refValue() = Zero;
@@ -342,6 +348,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     omega_(ptf.omega_),
     timeIndex_(ptf.timeIndex_),
     iterations_(ptf.iterations_),
+    seconds_(ptf.seconds_),
     warned_(ptf.warned_)
 {}
 
@@ -377,6 +384,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
     iterations_(ptf.iterations_),
+    seconds_(ptf.seconds_),
     summary_(ptf.summary_),
     warned_(ptf.warned_)
 {}
@@ -414,6 +422,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
     iterations_(ptf.iterations_),
+    seconds_(ptf.seconds_),
     summary_(ptf.summary_),
     warned_(ptf.warned_)
 {}
@@ -467,6 +476,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     {
         return;
     }
+    const auto started = std::chrono::steady_clock::now();
     if (db().time().timeIndex() != timeIndex_)
     {
         beginTimeStep();
@@ -772,6 +782,10 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         summary_.tangentialForce += rho[i]*tT[i]*magSf[i];
     }
 
+    seconds_ += std::chrono::duration<scalar>
+    (
+        std::chrono::steady_clock::now() - started
+    ).count();
     directionMixedFvPatchVectorField::updateCoeffs();
 }
 

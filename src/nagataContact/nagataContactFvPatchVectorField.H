@@ -53,7 +53,8 @@ Description
 
     One log line per time step (for the step just converged, printed when
     the next one starts): active faces/faces, max penetration, normal and
-    tangential force, Newton iterations mean/max, failed projections.
+    tangential force, Newton iterations mean/max, failed projections, and
+    the wall time spent in the condition (the slowest processor's).
 
 Usage
     \table
@@ -191,6 +192,8 @@ private:
         label timeIndex_;
         //- Outer iterations (updateCoeffs calls) of the current time step
         label iterations_;
+        //- Wall time spent in updateCoeffs this time step [s]
+        scalar seconds_;
         summary summary_;
         bool warned_;
 

@@ -162,6 +162,41 @@ check_compressed_tube_penalty()
     return $ok
 }
 
+# The half-tube sliding (paper 5.2), issue 4: the tutorial's four variants.
+# Nagata on the 580-triangle tube: normal-force ripple at least 10x below
+# flat's on the same tube, mean normal force within 2% of Nagata on the
+# 2442-triangle tube, Ft/Fn within 2% of mu = 0.1 on both tubes.  The outer
+# iterations per increment are printed for Nagata and flat: the issue asks
+# Nagata's to be no higher, which it is not yet (1-2% higher, issue 4 open),
+# so they are reported, not asserted.
+check_half_tube()
+{
+    cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean
+    ./Allrun > log.Allrun 2>&1 || { tail -n 20 log.Allrun; return 1; }
+    cat results.md
+    local csv=results.csv ok=0 rn rf fn fn2 v ratio
+    rn=$(csv_field $csv 580-nagata ripple)
+    rf=$(csv_field $csv 580-flat ripple)
+    within "$rn" 0 "$(awk -v f=$rf 'BEGIN { print f/10 }')" \
+        || { echo "FAIL: 580 ripple Nagata $rn, flat $rf: not 10x smaller"; ok=1; }
+    fn=$(csv_field $csv 580-nagata mean_Fn)
+    fn2=$(csv_field $csv 2442-nagata mean_Fn)
+    within "$fn" "$(awk -v f=$fn2 'BEGIN { print 0.98*f }')" "$(awk -v f=$fn2 'BEGIN { print 1.02*f }')" \
+        || { echo "FAIL: mean Fn 580-nagata $fn, 2442-nagata $fn2: more than 2% apart"; ok=1; }
+    for v in 580-nagata 2442-nagata
+    do
+        ratio=$(csv_field $csv $v Ft_over_Fn)
+        within "$ratio" 0.098 0.102 || { echo "FAIL: $v Ft/Fn $ratio, not within 2% of 0.1"; ok=1; }
+    done
+    local i580n i580f i2442n i2442f
+    i580n=$(csv_field $csv 580-nagata iterations_per_increment)
+    i580f=$(csv_field $csv 580-flat iterations_per_increment)
+    i2442n=$(csv_field $csv 2442-nagata iterations_per_increment)
+    i2442f=$(csv_field $csv 2442-flat iterations_per_increment)
+    [ "$ok" = 0 ] && echo "580 ripple Nagata $rn vs flat $rf; mean Fn $fn vs $fn2 (2442); Ft/Fn $(csv_field $csv 580-nagata Ft_over_Fn), $(csv_field $csv 2442-nagata Ft_over_Fn); outer iterations per increment Nagata/flat: 580 $i580n/$i580f, 2442 $i2442n/$i2442f (not asserted)"
+    return $ok
+}
+
 # Bad dictionary entries and a missing surface stop the solver with a
 # FatalIOError naming the keyword and the value (or the file), issue 3.
 check_bad_input()
