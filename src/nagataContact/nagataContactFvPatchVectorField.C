@@ -24,7 +24,7 @@ const char* const settingKeys[] =
     "surface", "surfaceModel", "pointNormals", "featureAngle", "flipNormals",
     "penaltyScale", "penaltyFactor", "frictionCoeff", "contactScheme",
     "relaxationFactor", "evaluateAt", "surfaceMotion", "searchRadius",
-    "releaseTolerance", "releaseIterations"
+    "releaseTolerance", "releaseIterations", "trimSolverPerformance"
 };
 
 } // End anonymous namespace
@@ -79,6 +79,7 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
     releaseTolerance_ = rs::readScalar(dict, "releaseTolerance", 1e-3, 0, great);
     releaseIterations_ =
         label(rs::readScalar(dict, "releaseIterations", 10, 1, 1e6));
+    trimSolverPerformance_ = dict.getOrDefault<bool>("trimSolverPerformance", true);
 
     settings_.clear();
     for (const char* key : settingKeys)
@@ -235,6 +236,28 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
 }
 
 
+// OpenFOAM v1912 keeps every solve of a time step in the mesh's
+// solverPerformance dictionary and re-reads and re-writes the whole list on
+// every solve (data::setSolverPerformance): quadratic in the outer
+// iterations per time step, 68-94% of the run time of the tutorials
+// (README, "Where the time goes").  Keep the first and the latest solve of
+// this field: what residual reporting (the residuals and solverInfo
+// function objects, convergence controls) reads.
+void Foam::nagataContactFvPatchVectorField::trimSolverPerformance() const
+{
+    const fvMesh& mesh = patch().boundaryMesh().mesh();
+    dictionary& dict = const_cast<dictionary&>(mesh.solverPerformanceDict());
+    const word& name = internalField().name();
+    List<SolverPerformance<vector>> perfs;
+    if (dict.readIfPresent(name, perfs) && perfs.size() > 2)
+    {
+        perfs[1] = perfs.last();
+        perfs.setSize(2);
+        dict.set(name, perfs);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
@@ -253,6 +276,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     searchRadius_(-1),
     releaseTolerance_(1e-3),
     releaseIterations_(10),
+    trimSolverPerformance_(true),
     traction_(p.size(), Zero),
     tractionT_(p.size(), Zero),
     position_(p.size(), Zero),
@@ -335,6 +359,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
+    trimSolverPerformance_(ptf.trimSolverPerformance_),
     motion_(ptf.motion_.valid() ? ptf.motion_->clone() : nullptr),
     traction_(ptf.traction_, mapper),
     tractionT_(ptf.tractionT_, mapper),
@@ -369,6 +394,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
+    trimSolverPerformance_(ptf.trimSolverPerformance_),
     motion_(ptf.motion_.valid() ? ptf.motion_->clone() : nullptr),
     traction_(ptf.traction_),
     tractionT_(ptf.tractionT_),
@@ -407,6 +433,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
+    trimSolverPerformance_(ptf.trimSolverPerformance_),
     motion_(ptf.motion_.valid() ? ptf.motion_->clone() : nullptr),
     traction_(ptf.traction_),
     tractionT_(ptf.tractionT_),
@@ -477,6 +504,10 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         return;
     }
     const auto started = std::chrono::steady_clock::now();
+    if (trimSolverPerformance_)
+    {
+        trimSolverPerformance();
+    }
     if (db().time().timeIndex() != timeIndex_)
     {
         beginTimeStep();

@@ -74,6 +74,7 @@ Usage
         searchRadius     | points farther from the tool are open    | no       | 5 face sizes
         releaseTolerance | gap/h above which an active face may open | no      | 1e-3
         releaseIterations| outer iterations it must stay open        | no      | 10
+        trimSolverPerformance | keep the first and latest solve of the step in OpenFOAM's solver performance record (its bookkeeping is quadratic in the outer iterations otherwise) | no | true
         value            | initial D on the patch                   | no       | internal
     \endtable
 
@@ -154,6 +155,7 @@ private:
         scalar searchRadius_;           // < 0: automatic
         scalar releaseTolerance_;
         label releaseIterations_;
+        bool trimSolverPerformance_;
 
         //- Motion of the tool, if any
         autoPtr<solidBodyMotionFunction> motion_;
@@ -218,6 +220,10 @@ private:
 
         //- Start of a new time step: commit the friction history, log
         void beginTimeStep();
+
+        //- Keep only the first and the latest solve of the field in the
+        //- mesh's solver performance dictionary
+        void trimSolverPerformance() const;
 
 
 public:

@@ -197,6 +197,28 @@ check_half_tube()
     return $ok
 }
 
+# OpenFOAM's solver performance record (issue 4): the condition keeps only
+# the first and the latest solve of each time step in it (its bookkeeping
+# is quadratic in the outer iterations otherwise).  The compressed tube
+# (B-nagata) with trimSolverPerformance true (the default) and false must
+# give the same contact stress, oscillation and outer iterations; the wall
+# times are printed, not asserted.
+check_solver_performance()
+{
+    cp -r "$top/tutorials/compressedTube" . && cd compressedTube && ./Allclean
+    local trim line ok=0
+    for trim in true false
+    do
+        foamDictionary -entry boundaryField.outer.trimSolverPerformance -set $trim 0/D > /dev/null
+        ./Allrun -only B-nagata > log.Allrun.$trim 2>&1 || { tail -n 20 log.Allrun.$trim; return 1; }
+        grep '^B-nagata' run/figures.txt > figures.$trim
+    done
+    awk 'NR == FNR { for (i = 2; i <= 5; i++) a[i] = $i; wa = $6; next }
+        { same = 1; for (i = 2; i <= 5; i++) if ($i != a[i]) same = 0
+          printf "trimmed: mean %s MPa, error %s, oscillation %s, %s outer iterations, %s s; untrimmed: %s %s %s %s, %s s (%.1fx)\n", a[2], a[3], a[4], a[5], wa, $2, $3, $4, $5, $6, $6/wa
+          exit !same }' figures.true figures.false
+}
+
 # Bad dictionary entries and a missing surface stop the solver with a
 # FatalIOError naming the keyword and the value (or the file), issue 3.
 check_bad_input()
