@@ -74,7 +74,7 @@ Usage
         searchRadius     | points farther from the tool are open    | no       | 5 face sizes
         releaseTolerance | gap/h above which an active face may open | no      | 1e-3
         releaseIterations| outer iterations it must stay open        | no      | 10
-        trimSolverPerformance | keep the first and latest solve of the step in OpenFOAM's solver performance record (its bookkeeping is quadratic in the outer iterations otherwise) | no | true
+        trimSolverPerformance | keep only the latest solve of the step in OpenFOAM's solver performance record (its bookkeeping is quadratic in the outer iterations otherwise; the residuals function object then reports the latest outer iteration) | no | true
         value            | initial D on the patch                   | no       | internal
     \endtable
 
@@ -221,8 +221,8 @@ private:
         //- Start of a new time step: commit the friction history, log
         void beginTimeStep();
 
-        //- Keep only the first and the latest solve of the field in the
-        //- mesh's solver performance dictionary
+        //- Drop the field's solves so far from the mesh's solver
+        //- performance dictionary (the coming solve is kept)
         void trimSolverPerformance() const;
 
 

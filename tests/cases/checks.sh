@@ -198,8 +198,8 @@ check_half_tube()
 }
 
 # OpenFOAM's solver performance record (issue 4): the condition keeps only
-# the first and the latest solve of each time step in it (its bookkeeping
-# is quadratic in the outer iterations otherwise).  The compressed tube
+# the latest solve of each time step in it (its bookkeeping is quadratic in
+# the outer iterations otherwise).  The compressed tube
 # (B-nagata) with trimSolverPerformance true (the default) and false must
 # give the same contact stress, oscillation and outer iterations; the wall
 # times are printed, not asserted.
