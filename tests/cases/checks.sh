@@ -97,7 +97,14 @@ check_compressed_tube()
     ip=$(csv_field $csv prescribed outer_iterations)
     within "$it" 1 "$(awk -v p=$ip 'BEGIN{print 1.5*p}')" \
         || { echo "FAIL: implicit scheme $it outer iterations, prescribed traction $ip (limit 1.5x)"; ok=1; }
-    [ "$ok" = 0 ] && echo "B-nagata error $(csv_field $csv B-nagata error), oscillation $o; B-flat oscillation $of; outer iterations $it (prescribed traction: $ip)"
+    # flat mode does no Newton iterations (the function object's newtonMean
+    # and newtonMax columns); Nagata does
+    local nf nn
+    nf=$(awk '!/^#/ { r = ($15 + 0) " " ($16 + 0) } END { print r }' run/B-flat/postProcessing/contact/0/outer.dat)
+    nn=$(awk '!/^#/ { r = ($15 + 0) " " ($16 + 0) } END { print r }' run/B-nagata/postProcessing/contact/0/outer.dat)
+    [ "$nf" = "0 0" ] || { echo "FAIL: B-flat did Newton iterations (mean, max: $nf)"; ok=1; }
+    within "${nn#* }" 1 30 || { echo "FAIL: B-nagata Newton iterations (mean, max: $nn)"; ok=1; }
+    [ "$ok" = 0 ] && echo "B-nagata error $(csv_field $csv B-nagata error), oscillation $o; B-flat oscillation $of; outer iterations $it (prescribed traction: $ip); Newton iterations mean/max flat $nf, Nagata $nn"
     return $ok
 }
 
