@@ -284,6 +284,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     timeIndex_(-1),
     iterations_(0),
     seconds_(0),
+    positionKnown_(false),
     warned_(false)
 {
     refValue() = Zero;
@@ -307,8 +308,14 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     {
         traction_ = vectorField("contactTraction", dict, n);
         tractionT_ = vectorField("contactTangentialTraction", dict, n);
-        position_ = vectorField("contactPosition", dict, n);
         active_ = scalarField("contactActive", dict, n);
+    }
+    // the body points, once a run has computed them (decomposePar of the
+    // initial field writes none)
+    if (dict.found("contactPosition"))
+    {
+        position_ = vectorField("contactPosition", dict, n);
+        positionKnown_ = true;
     }
     if (dict.found("value"))
     {
@@ -368,6 +375,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     timeIndex_(ptf.timeIndex_),
     iterations_(ptf.iterations_),
     seconds_(ptf.seconds_),
+    positionKnown_(ptf.positionKnown_),
     warned_(ptf.warned_)
 {}
 
@@ -405,6 +413,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     timeIndex_(ptf.timeIndex_),
     iterations_(ptf.iterations_),
     seconds_(ptf.seconds_),
+    positionKnown_(ptf.positionKnown_),
     summary_(ptf.summary_),
     warned_(ptf.warned_)
 {}
@@ -444,6 +453,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     timeIndex_(ptf.timeIndex_),
     iterations_(ptf.iterations_),
     seconds_(ptf.seconds_),
+    positionKnown_(ptf.positionKnown_),
     summary_(ptf.summary_),
     warned_(ptf.warned_)
 {}
@@ -604,6 +614,14 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     vectorField m(size(), Zero);
     vectorField pos(position_);
     project(gap, m, pos, radius);
+    if (!positionKnown_)
+    {
+        // the first iteration of a run without a written contactPosition:
+        // the body points where the run starts
+        position_ = pos;
+        positionOld_ = pos;
+        positionKnown_ = true;
+    }
     gap_ = gap;
 
     // Normals facing away from the body make most points that read as
@@ -688,10 +706,19 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         const double mm[3] = {mt.x(), mt.y(), mt.z()};
         const double xp[3] = {pos[i].x(), pos[i].y(), pos[i].z()};
         ng_contact_history hist;
-        const bool hasHistory = frictionCoeff_ > 0 && activeOld_[i] > 0.5;
+        // The slip is measured from where the point was at the end of the
+        // last step, in contact then or not (a first contact sticks where
+        // it touched in this step, not wherever the iteration has got to:
+        // anchoring it to the current iterate made the tangential condition
+        // a relaxation of factor 1/(1 + k/K), crawling at high penalties);
+        // the traction history is that step's, zero if it was not in contact
+        const bool hasHistory = frictionCoeff_ > 0;
         if (hasHistory)
         {
-            const vector told = motion.r().invTransform(tractionTOld_[i]/rho[i]);
+            const vector told =
+                activeOld_[i] > 0.5
+              ? motion.r().invTransform(tractionTOld_[i]/rho[i])
+              : Zero;
             for (direction c = 0; c < 3; ++c)
             {
                 hist.traction_t[c] = told[c];
@@ -824,7 +851,10 @@ void Foam::nagataContactFvPatchVectorField::write(Ostream& os) const
     }
     traction_.writeEntry("contactTraction", os);
     tractionT_.writeEntry("contactTangentialTraction", os);
-    position_.writeEntry("contactPosition", os);
+    if (positionKnown_)
+    {
+        position_.writeEntry("contactPosition", os);
+    }
     active_.writeEntry("contactActive", os);
     refValue().writeEntry("refValue", os);
     refGrad().writeEntry("refGradient", os);

@@ -196,6 +196,9 @@ private:
         label iterations_;
         //- Wall time spent in updateCoeffs this time step [s]
         scalar seconds_;
+        //- position_ holds the body points (read, or set at the first
+        //- iteration)
+        bool positionKnown_;
         summary summary_;
         bool warned_;
 
