@@ -712,8 +712,8 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         // anchoring it to the current iterate made the tangential condition
         // a relaxation of factor 1/(1 + k/K), crawling at high penalties);
         // the traction history is that step's, zero if it was not in contact
-        const bool hasHistory = frictionCoeff_ > 0;
-        if (hasHistory)
+        const bool frictional = frictionCoeff_ > 0;
+        if (frictional)
         {
             const vector told =
                 activeOld_[i] > 0.5
@@ -728,7 +728,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         ng_contact_result res;
         ng_contact_evaluate
         (
-            &law, gap[i], mm, xp, hasHistory ? &hist : nullptr, &res
+            &law, gap[i], mm, xp, frictional ? &hist : nullptr, &res
         );
         tN[i] = res.pressure*m[i];
         tT[i] = motion.r().transform
@@ -740,7 +740,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             const tensor Pt(I - sqr(m[i]));
             const vector slip
             (
-                hasHistory
+                frictional
               ? Pt & motion.r().transform(pos[i] - positionOld_[i])
               : Zero
             );
