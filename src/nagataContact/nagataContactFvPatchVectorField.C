@@ -24,7 +24,8 @@ const char* const settingKeys[] =
     "surface", "surfaceModel", "pointNormals", "featureAngle", "flipNormals",
     "penaltyScale", "penaltyFactor", "frictionCoeff", "contactScheme",
     "relaxationFactor", "evaluateAt", "surfaceMotion", "searchRadius",
-    "releaseTolerance", "releaseIterations", "trimSolverPerformance"
+    "releaseTolerance", "releaseIterations", "trimSolverPerformance",
+    "tangentialPenaltyScale"
 };
 
 } // End anonymous namespace
@@ -63,6 +64,8 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
 
     const scalar great = GREAT;
     penaltyScale_ = rs::readScalar(dict, "penaltyScale", 10, 0, great, true);
+    tangentialPenaltyScale_ =
+        rs::readScalar(dict, "tangentialPenaltyScale", 10, 0, great, true);
     penaltyFactor_ = dict.found("penaltyFactor")
       ? rs::readScalar(dict, "penaltyFactor", 1, 0, great, true)
       : -1;
@@ -262,6 +265,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
 :
     directionMixedFvPatchVectorField(p, iF),
     penaltyScale_(10),
+    tangentialPenaltyScale_(10),
     penaltyFactor_(-1),
     frictionCoeff_(0),
     implicit_(true),
@@ -352,6 +356,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     directionMixedFvPatchVectorField(ptf, p, iF, mapper),
     settings_(ptf.settings_),
     penaltyScale_(ptf.penaltyScale_),
+    tangentialPenaltyScale_(ptf.tangentialPenaltyScale_),
     penaltyFactor_(ptf.penaltyFactor_),
     frictionCoeff_(ptf.frictionCoeff_),
     implicit_(ptf.implicit_),
@@ -388,6 +393,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     directionMixedFvPatchVectorField(ptf),
     settings_(ptf.settings_),
     penaltyScale_(ptf.penaltyScale_),
+    tangentialPenaltyScale_(ptf.tangentialPenaltyScale_),
     penaltyFactor_(ptf.penaltyFactor_),
     frictionCoeff_(ptf.frictionCoeff_),
     implicit_(ptf.implicit_),
@@ -428,6 +434,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     directionMixedFvPatchVectorField(ptf, iF),
     settings_(ptf.settings_),
     penaltyScale_(ptf.penaltyScale_),
+    tangentialPenaltyScale_(ptf.tangentialPenaltyScale_),
     penaltyFactor_(ptf.penaltyFactor_),
     frictionCoeff_(ptf.frictionCoeff_),
     implicit_(ptf.implicit_),
@@ -701,7 +708,8 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             penaltyFactor_ > 0
           ? penaltyFactor_/rho[i]
           : penaltyScale_*twoMuLambda[i]/h[i];
-        const ng_contact_law law = {k, k, frictionCoeff_};
+        const scalar kt = min(k, tangentialPenaltyScale_*twoMuLambda[i]/h[i]);
+        const ng_contact_law law = {k, kt, frictionCoeff_};
         const vector mt = motion.r().invTransform(m[i]);
         const double mm[3] = {mt.x(), mt.y(), mt.z()};
         const double xp[3] = {pos[i].x(), pos[i].y(), pos[i].z()};
@@ -744,10 +752,10 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
               ? Pt & motion.r().transform(pos[i] - positionOld_[i])
               : Zero
             );
-            // trial = transported history - k slip, so history = trial + k slip
-            const vector history(tT[i] + k*slip);
+            // trial = transported history - kt slip, so history = trial + kt slip
+            const vector history(tT[i] + kt*slip);
             stick[i] = true;
-            stickTarget[i] = (Pt & D0[i]) - slip + history/k;
+            stickTarget[i] = (Pt & D0[i]) - slip + history/kt;
         }
         ++summary_.activePoints;
         summary_.area += magSf[i];
@@ -780,8 +788,14 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
                     penaltyFactor_ > 0
                   ? penaltyFactor_/rho[i]
                   : penaltyScale_*twoMuLambda[i]/h[i];
-                const scalar f = k/(k + twoMuLambda[i]*deltaCoeffs[i]);
-                valueFraction()[i] = stick[i] ? f*symmTensor::I : f*sqr(m[i]);
+                const scalar kt =
+                    min(k, tangentialPenaltyScale_*twoMuLambda[i]/h[i]);
+                const scalar K = twoMuLambda[i]*deltaCoeffs[i];
+                const scalar f = k/(k + K), ft = kt/(kt + K);
+                valueFraction()[i] =
+                    stick[i]
+                  ? symmTensor(f*sqr(m[i]) + ft*(symmTensor::I - sqr(m[i])))
+                  : symmTensor(f*sqr(m[i]));
                 // a face held active by the hysteresis (gap >= 0) is kept
                 // where it is, not pulled onto the surface: no adhesion
                 refValue()[i] =

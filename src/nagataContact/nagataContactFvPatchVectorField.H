@@ -67,6 +67,7 @@ Usage
         penaltyScale     | k = penaltyScale (2mu+lambda)/h, > 0     | no       | 10
         penaltyFactor    | absolute k [Pa/m], > 0; overrides penaltyScale | no | none
         frictionCoeff    | Coulomb mu >= 0; 0: no tangential work   | no       | 0
+        tangentialPenaltyScale | stick stiffness kt = min(k, this (2mu+lambda)/h), > 0 | no | 10
         contactScheme    | implicit or explicit                     | no       | implicit
         relaxationFactor | traction under-relaxation, (0,1]         | no       | 0.5
         evaluateAt       | faces or points (the paper)              | no       | faces
@@ -147,6 +148,7 @@ private:
         dictionary settings_;
 
         scalar penaltyScale_;
+        scalar tangentialPenaltyScale_;
         scalar penaltyFactor_;          // < 0: not given
         scalar frictionCoeff_;
         bool implicit_;

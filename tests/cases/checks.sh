@@ -693,12 +693,12 @@ check_parallel_restart()
 # the pressure by the outer-iteration tolerance; relaxationFactor 0.01
 # ends 3.2e-6 above mu), and
 # either converge each step (D residual 1e-8 before nCorrectors) or say that
-# it did not: with friction, penaltyScale 1e4 and 1e6 do not settle on some
-# steps (the faces at the edge of the stick zone flip between stick and
-# slip: the trial traction k slip swings across mu p; 1e4: residual 3e-2
-# after 20000 outer iterations of the first step), so they run with
-# nCorrectors 300 and must print the condition's warning for each step
-# that reaches it.  Also: the block
+# it did not: with friction, penaltyScale 1e4 needs 600-700 outer
+# iterations on the sliding steps (82 on the pressing one), so with
+# nCorrectors 300 it must print the condition's warning for each step that
+# reaches it; 1e6 converges within 300 (the stick stiffness is capped by
+# tangentialPenaltyScale; before that cap both flipped between stick and
+# slip at the edge of the stick zone and never settled).  Also: the block
 # dragged 4 mm past the edge of a plane that ends under it (faces leave the
 # surface: fewer active faces, no failure), and the plane built with a
 # sliver (aspect 2.5e-6) right under the face centres (the two-triangle
