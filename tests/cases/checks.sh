@@ -270,6 +270,7 @@ check_bad_input()
     expect penaltyFactor -1e9 "keyword penaltyFactor" "outside the allowed range"
     expect penaltyFactor "(1 2)" "keyword penaltyFactor" "is not a number"
     expect featureAngle -1 "keyword featureAngle" "[0, 180]"
+    expect tangentialPenaltyScale 0 "keyword tangentialPenaltyScale" "outside the allowed range"
     expect surface missing.stl "keyword surface" "missing.stl" "does not exist"
     expect functions.contact.patches "(inner)" "patch inner" "not nagataContact"
     expect functions.contact.patches "(nowhere)" "nowhere" "no patch of the mesh"
