@@ -22,6 +22,26 @@ namespace functionObjects
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// A patch field of every processor, in processor order, on the master
+// (what the master's output files list); empty elsewhere
+template<class Type>
+Foam::Field<Type> gathered(const Foam::UList<Type>& local)
+{
+    using namespace Foam;
+    List<Field<Type>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    return ListListOps::combine<Field<Type>>(all, accessOp<Field<Type>>());
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::functionObjects::nagataContactForces::selectPatches()
@@ -89,23 +109,12 @@ void Foam::functionObjects::nagataContactForces::writeProfile
         refCast<const nagataContactFvPatchVectorField>(D.boundaryField()[patchi]);
     const fvPatch& p = bc.patch();
 
-    List<vectorField> Cf(Pstream::nProcs()), nf(Pstream::nProcs()),
-        t(Pstream::nProcs());
-    List<scalarField> gap(Pstream::nProcs()), act(Pstream::nProcs()),
-        area(Pstream::nProcs());
-    const label me = Pstream::myProcNo();
-    Cf[me] = p.Cf() + bc;
-    nf[me] = p.nf();
-    t[me] = bc.traction();
-    gap[me] = bc.gap();
-    act[me] = bc.active();
-    area[me] = p.magSf();
-    Pstream::gatherList(Cf);
-    Pstream::gatherList(nf);
-    Pstream::gatherList(t);
-    Pstream::gatherList(gap);
-    Pstream::gatherList(act);
-    Pstream::gatherList(area);
+    const vectorField Cf(gathered(vectorField(p.Cf() + bc)));
+    const vectorField nf(gathered(p.nf()()));
+    const vectorField t(gathered(bc.traction()));
+    const scalarField gap(gathered(bc.gap()));
+    const scalarField act(gathered(bc.active()));
+    const scalarField area(gathered(p.magSf()));
     if (!Pstream::master())
     {
         return;
@@ -114,21 +123,19 @@ void Foam::functionObjects::nagataContactForces::writeProfile
     mkDir(dir);
     OFstream os(dir/(p.name() + "_faces.dat"));
     os  << "# x y z nx ny nz gap pressure tx ty tz active area" << nl;
-    forAll(Cf, proci)
+    forAll(Cf, i)
     {
-        forAll(Cf[proci], i)
-        {
-            const vector& c = Cf[proci][i];
-            const vector& n = nf[proci][i];
-            const vector& tr = t[proci][i];
-            os  << c.x() << ' ' << c.y() << ' ' << c.z() << ' '
-                << n.x() << ' ' << n.y() << ' ' << n.z() << ' '
-                << gap[proci][i] << ' ' << -(tr & n) << ' '
-                << tr.x() << ' ' << tr.y() << ' ' << tr.z() << ' '
-                << act[proci][i] << ' ' << area[proci][i] << nl;
-        }
+        const vector& c = Cf[i];
+        const vector& n = nf[i];
+        const vector& tr = t[i];
+        os  << c.x() << ' ' << c.y() << ' ' << c.z() << ' '
+            << n.x() << ' ' << n.y() << ' ' << n.z() << ' '
+            << gap[i] << ' ' << -(tr & n) << ' '
+            << tr.x() << ' ' << tr.y() << ' ' << tr.z() << ' '
+            << act[i] << ' ' << area[i] << nl;
     }
 }
+
 
 // The moved tool: the refined smoothed surface through the tool's current
 // placement.  The deformed patch: its points moved by D interpolated to the
@@ -148,34 +155,33 @@ void Foam::functionObjects::nagataContactForces::writeVTK
     // the patch, deformed, and its fields
     const pointVectorField pointD(volPointInterpolation::New(mesh_).interpolate(D));
     const labelList& meshPoints = p.patch().meshPoints();
-    const label me = Pstream::myProcNo(), np = Pstream::nProcs();
-    List<pointField> pts(np);
-    List<faceList> faces(np);
-    List<scalarField> gap(np), pressure(np), active(np), stick(np);
-    List<vectorField> traction(np);
-    pts[me] = p.patch().localPoints() + vectorField(pointD.primitiveField(), meshPoints);
-    faces[me] = p.patch().localFaces();
     const vectorField n(p.nf());
     const scalar mu = bc.frictionCoeff();
-    gap[me] = bc.gap();
-    traction[me] = bc.traction();
-    pressure[me] = -(bc.traction() & n);
-    active[me] = bc.active();
-    stick[me].setSize(p.size(), 0);
-    forAll(stick[me], i)
+    const scalarField pressure(-(bc.traction() & n));
+    scalarField stick(p.size(), 0);
+    forAll(stick, i)
     {
-        const scalar pn = pressure[me][i];
-        const vector tt = bc.traction()[i] + pn*n[i];
-        stick[me][i] =
-            active[me][i] > 0.5 && mu > 0 && pn > 0 && mag(tt) < (1 - 1e-6)*mu*pn;
+        const vector tt = bc.traction()[i] + pressure[i]*n[i];
+        stick[i] =
+            bc.active()[i] > 0.5 && mu > 0 && pressure[i] > 0
+         && mag(tt) < (1 - 1e-6)*mu*pressure[i];
     }
-    Pstream::gatherList(pts);
+    const pointField allPoints
+    (
+        gathered(pointField(p.patch().localPoints() + vectorField(pointD.primitiveField(), meshPoints)))
+    );
+    // faces numbered into allPoints: each processor's points follow the last's
+    List<faceList> faces(Pstream::nProcs());
+    labelList nPoints(Pstream::nProcs());
+    faces[Pstream::myProcNo()] = p.patch().localFaces();
+    nPoints[Pstream::myProcNo()] = p.patch().nPoints();
     Pstream::gatherList(faces);
-    Pstream::gatherList(gap);
-    Pstream::gatherList(pressure);
-    Pstream::gatherList(active);
-    Pstream::gatherList(stick);
-    Pstream::gatherList(traction);
+    Pstream::gatherList(nPoints);
+    const scalarField gap(gathered(bc.gap()));
+    const scalarField allPressure(gathered(pressure));
+    const scalarField active(gathered(bc.active()));
+    const scalarField allStick(gathered(stick));
+    const vectorField traction(gathered(bc.traction()));
     if (!Pstream::master())
     {
         return;
@@ -195,7 +201,6 @@ void Foam::functionObjects::nagataContactForces::writeVTK
     tool.write(dir/(name + "_tool.vtk"));
 
     // the patch
-    const pointField allPoints(ListListOps::combine<pointField>(pts, accessOp<pointField>()));
     label nFaces = 0, nEntries = 0;
     forAll(faces, proci)
     {
@@ -228,31 +233,25 @@ void Foam::functionObjects::nagataContactForces::writeVTK
             }
             os  << nl;
         }
-        offset += pts[proci].size();
+        offset += nPoints[proci];
     }
     os  << "CELL_DATA " << nFaces << nl;
-    const auto scalars = [&](const char* what, const List<scalarField>& f)
+    const auto scalars = [&](const char* what, const scalarField& f)
     {
         os  << "SCALARS " << what << " double 1" << nl << "LOOKUP_TABLE default" << nl;
-        forAll(f, proci)
+        for (const scalar x : f)
         {
-            for (const scalar x : f[proci])
-            {
-                os  << x << nl;
-            }
+            os  << x << nl;
         }
     };
     scalars("gap", gap);
-    scalars("pressure", pressure);
+    scalars("pressure", allPressure);
     scalars("active", active);
-    scalars("stick", stick);
+    scalars("stick", allStick);
     os  << "VECTORS traction double" << nl;
-    forAll(traction, proci)
+    for (const vector& t : traction)
     {
-        for (const vector& t : traction[proci])
-        {
-            os  << t.x() << ' ' << t.y() << ' ' << t.z() << nl;
-        }
+        os  << t.x() << ' ' << t.y() << ' ' << t.z() << nl;
     }
 }
 
