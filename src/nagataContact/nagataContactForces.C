@@ -99,14 +99,25 @@ void Foam::functionObjects::nagataContactForces::selectPatches()
 }
 
 
+const Foam::nagataContactFvPatchVectorField&
+Foam::functionObjects::nagataContactForces::contactCondition
+(
+    const label patchi
+) const
+{
+    return refCast<const nagataContactFvPatchVectorField>
+    (
+        lookupObject<volVectorField>(fieldName_).boundaryField()[patchi]
+    );
+}
+
+
 void Foam::functionObjects::nagataContactForces::writeProfile
 (
     const label patchi
 ) const
 {
-    const volVectorField& D = lookupObject<volVectorField>(fieldName_);
-    const nagataContactFvPatchVectorField& bc =
-        refCast<const nagataContactFvPatchVectorField>(D.boundaryField()[patchi]);
+    const nagataContactFvPatchVectorField& bc = contactCondition(patchi);
     const fvPatch& p = bc.patch();
 
     const vectorField Cf(gathered(vectorField(p.Cf() + bc)));
@@ -146,14 +157,18 @@ void Foam::functionObjects::nagataContactForces::writeVTK
     const label patchi
 ) const
 {
-    const volVectorField& D = lookupObject<volVectorField>(fieldName_);
-    const nagataContactFvPatchVectorField& bc =
-        refCast<const nagataContactFvPatchVectorField>(D.boundaryField()[patchi]);
+    const nagataContactFvPatchVectorField& bc = contactCondition(patchi);
     const fvPatch& p = bc.patch();
     const word name(p.name());
 
     // the patch, deformed, and its fields
-    const pointVectorField pointD(volPointInterpolation::New(mesh_).interpolate(D));
+    const pointVectorField pointD
+    (
+        volPointInterpolation::New(mesh_).interpolate
+        (
+            lookupObject<volVectorField>(fieldName_)
+        )
+    );
     const labelList& meshPoints = p.patch().meshPoints();
     const vectorField n(p.nf());
     const scalar mu = bc.frictionCoeff();
@@ -311,14 +326,9 @@ bool Foam::functionObjects::nagataContactForces::execute()
     {
         selectPatches();
     }
-    const volVectorField& D = lookupObject<volVectorField>(fieldName_);
     forAll(patchIDs_, i)
     {
-        const nagataContactFvPatchVectorField& bc =
-            refCast<const nagataContactFvPatchVectorField>
-            (
-                D.boundaryField()[patchIDs_[i]]
-            );
+        const nagataContactFvPatchVectorField& bc = contactCondition(patchIDs_[i]);
         nagataContactFvPatchVectorField::summary s = bc.contactSummary();
         s.reduce();
         if (Pstream::master())

@@ -71,6 +71,9 @@ SourceFiles
 
 namespace Foam
 {
+
+class nagataContactFvPatchVectorField;
+
 namespace functionObjects
 {
 
@@ -111,6 +114,12 @@ class nagataContactForces
 
         //- Resolve the patch selection against the field's patches
         void selectPatches();
+
+        //- The (selected, checked) nagataContact condition of a patch
+        const nagataContactFvPatchVectorField& contactCondition
+        (
+            const label patchi
+        ) const;
 
         //- Write the per-face profile of one patch
         void writeProfile(const label patchi) const;
