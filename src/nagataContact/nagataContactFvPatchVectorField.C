@@ -73,7 +73,11 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
     implicit_ =
         rs::readChoice(dict, "contactScheme", wordList({"implicit", "explicit"}), 0)
      == 0;
-    relaxationFactor_ = rs::readScalar(dict, "relaxationFactor", 0.5, 0, 1, true);
+    // implicit: sliding friction, relaxed by 0.5; explicit: the traction,
+    // whose stable factor is the body's local over its global compliance
+    // (5e-3 on the tutorial's tube): start at 0.01, halved when it oscillates
+    relaxationFactor_ =
+        rs::readScalar(dict, "relaxationFactor", implicit_ ? 0.5 : 0.01, 0, 1, true);
     atPoints_ =
         rs::readChoice(dict, "evaluateAt", wordList({"faces", "points"}), 0) == 1;
     searchRadius_ = dict.found("searchRadius")
@@ -227,13 +231,18 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
             << (s.projected ? scalar(s.newtonSum)/s.projected : 0)
             << " max " << s.newtonMax << ", failed " << s.failed
             << ", condition " << returnReduce(seconds_, maxOp<scalar>())
-            << " s" << endl;
+            << " s";
+        if (!implicit_)
+        {
+            Info<< ", relaxation " << omega_;
+        }
+        Info<< endl;
     }
     seconds_ = 0;
     tractionTOld_ = tractionT_;
     positionOld_ = position_;
     activeOld_ = active_;
-    residualPrev_.clear();
+    forceChange_ = 0;
     omega_ = relaxationFactor_;
     timeIndex_ = db().time().timeIndex();
 }
@@ -284,6 +293,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(p.size(), 0),
     gap_(p.size(), GREAT),
     openCount_(p.size(), 0),
+    forceChange_(0),
     omega_(0.5),
     timeIndex_(-1),
     iterations_(0),
@@ -376,6 +386,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_, mapper),
     gap_(ptf.gap_, mapper),
     openCount_(p.size(), 0),
+    forceChange_(0),
     omega_(ptf.omega_),
     timeIndex_(ptf.timeIndex_),
     iterations_(ptf.iterations_),
@@ -413,7 +424,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
-    residualPrev_(ptf.residualPrev_),
+    forceChange_(ptf.forceChange_),
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
@@ -454,7 +465,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
-    residualPrev_(ptf.residualPrev_),
+    forceChange_(ptf.forceChange_),
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
     timeIndex_(ptf.timeIndex_),
@@ -479,7 +490,7 @@ void Foam::nagataContactFvPatchVectorField::autoMap(const fvPatchFieldMapper& m)
     positionOld_.autoMap(m);
     activeOld_.autoMap(m);
     gap_.autoMap(m);
-    residualPrev_.clear();
+    forceChange_ = 0;
     openCount_.setSize(size(), 0);
     warmPatch_.clear();
 }
@@ -502,7 +513,7 @@ void Foam::nagataContactFvPatchVectorField::rmap
     positionOld_.rmap(t.positionOld_, addr);
     activeOld_.rmap(t.activeOld_, addr);
     gap_.rmap(t.gap_, addr);
-    residualPrev_.clear();
+    forceChange_ = 0;
     openCount_.setSize(size(), 0);
     warmPatch_.clear();
 }
@@ -690,6 +701,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     // normal one; an explicit stick spring k would need a relaxation factor
     // below the body's stiffness over k)
     boolList stick(size(), false);
+    boolList stickExplicit(size(), false);
     vectorField stickTarget(size(), Zero);
     summary_.normalForce = Zero;
     summary_.tangentialForce = Zero;
@@ -743,6 +755,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         (
             vector(res.traction_t[0], res.traction_t[1], res.traction_t[2])
         );
+        stickExplicit[i] = res.active && !res.slipping;
         if (implicit_ && frictionCoeff_ > 0 && res.active && !res.slipping)
         {
             const tensor Pt(I - sqr(m[i]));
@@ -762,7 +775,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         summary_.maxPenetration = max(summary_.maxPenetration, -gap[i]);
     }
     position_ = pos;
-    if (frictionCoeff_ > 0)
+    if (implicit_ && frictionCoeff_ > 0)
     {
         // relax the explicit tangential traction of sliding faces between
         // outer iterations
@@ -816,23 +829,80 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     }
     else
     {
-        // t_{n+1} = t_n + omega_n r_n, r_n = t_target - t_n, with Aitken's
-        // omega_n = -omega_{n-1} r_{n-1}.(r_n - r_{n-1})/|r_n - r_{n-1}|^2
+        // The paper's relaxed traction, each face relaxed by the local
+        // (Jacobi) estimate of its own response: a traction change dt moves
+        // the face by about dt/K, K = (2mu+lambda) deltaCoeff, so the update
+        // that would satisfy t = k (-g) locally is
+        //     t + K/(K + k) (k (-g) - t),
+        // rf times that, rf starting at relaxationFactor each step.  The gap
+        // reacts to a traction change by the body's global compliance, which
+        // is larger than the local one: stable for rf below about twice
+        // their ratio (5e-3 on the tutorial's thin tube, 0.1 on the block of
+        // the partial contact), the same rf for every penalty (penaltyScale
+        // 1e4 would need a plain factor of 5e-7 on the tube).  An rf above
+        // the limit shows as an oscillation of the normal force that grows:
+        // rf is halved then (changes below 1e-3 of the force are noise).  Active faces follow the
+        // linear law -k g also where the gap has just opened (the hysteresis
+        // holds them): the pressure then eases off smoothly instead of
+        // dropping, kept non-negative (no adhesion); released faces relax
+        // to zero by rf; friction relaxes the same way towards the return-
+        // mapped traction, by K/(K + kt) while sticking, capped by mu p.
         const vectorField tOld(traction_/rho);
-        const vectorField r(tN + tT - tOld);
-        if (residualPrev_.size() == r.size())
+        vectorField t(size(), Zero);
+        scalar dF = 0;
+        forAll(t, i)
         {
-            const vectorField dr(r - residualPrev_);
-            const scalar num = gSum(residualPrev_ & dr);
-            const scalar den = gSum(magSqr(dr));
-            if (den > 0)
+            const scalar K = twoMuLambda[i]*deltaCoeffs[i];
+            if (active_[i] < 0.5 || magSqr(m[i]) == 0)
             {
-                omega_ = -omega_*num/den;
+                // released, or beyond the search radius: the traction eases
+                // off by relaxationFactor, whatever the active faces need
+                t[i] = (1 - relaxationFactor_)*tOld[i];
+                continue;
             }
-            omega_ = min(max(omega_, 1e-8), relaxationFactor_);
+            const scalar pOld = max(tOld[i] & m[i], scalar(0));
+            const vector tTOld((I - sqr(m[i])) & tOld[i]);
+            scalar p = 0;
+            vector tt(Zero);
+            {
+                const scalar k =
+                    penaltyFactor_ > 0
+                  ? penaltyFactor_/rho[i]
+                  : penaltyScale_*twoMuLambda[i]/h[i];
+                const scalar kt =
+                    min(k, tangentialPenaltyScale_*twoMuLambda[i]/h[i]);
+                p = max
+                (
+                    pOld + omega_*K/(K + k)*(-k*gap[i] - pOld),
+                    scalar(0)
+                );
+                const scalar ft = stickExplicit[i] ? K/(K + kt) : 1;
+                tt = tTOld + omega_*ft*(tT[i] - tTOld);
+                const scalar limit = frictionCoeff_*p;
+                if (mag(tt) > limit)
+                {
+                    tt *= limit/mag(tt);
+                }
+            }
+            t[i] = p*m[i] + tt;
+            dF += (p - pOld)*magSf[i];
         }
-        residualPrev_ = r;
-        const vectorField t(tOld + omega_*r);
+        scalar F = 0;
+        forAll(t, i)
+        {
+            F += mag(t[i] & m[i])*magSf[i];
+        }
+        reduce(dF, sumOp<scalar>());
+        reduce(F, sumOp<scalar>());
+        if
+        (
+            dF*forceChange_ < 0 && mag(dF) > mag(forceChange_)
+         && mag(dF) > 1e-3*F
+        )
+        {
+            omega_ *= 0.5;
+        }
+        forceChange_ = dF;
         valueFraction() = Zero;
         refValue() = D0;
         refGrad() = (t - S)/twoMuLambda;

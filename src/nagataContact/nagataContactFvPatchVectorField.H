@@ -27,10 +27,17 @@ Description
         refGrad       = (t_tangential - S)/(2mu+lambda)
     with S = n.sigmaD - (2mu+lambda) snGrad(D) the explicit part, exactly as
     tractionDisplacement sets it; inactive faces are traction free.
-    contactScheme explicit: the paper's relaxed traction, pure Neumann, with
-    Aitken's dynamic relaxation factor (started at relaxationFactor each
-    time step): a fixed factor must stay below the body's stiffness over the
-    penalty, which makes the iteration crawl or diverge (DESIGN.md).
+    contactScheme explicit: the paper's relaxed traction, pure Neumann.  Each
+    active face moves its pressure towards the penalty's by
+        p += rf K/(K + k) (k (-gap) - p),   K = (2mu+lambda) deltaCoeffs,
+    rf times the update that would settle the face if only the face moved
+    (friction likewise, by K/(K + kt) while sticking); released faces ease
+    off by relaxationFactor per outer iteration.  rf starts at
+    relaxationFactor each time step and is halved whenever the normal force
+    oscillates with a growing amplitude: the stable rf is the body's local
+    over its global compliance (about 5e-3 on the compressedTube tutorial,
+    0.1 on a block), the same for every penalty.  The log line reports the
+    rf a step ended with.
 
     Active set: a face enters contact when its gap turns negative and leaves
     only after its gap has exceeded releaseTolerance*h for releaseIterations
@@ -54,7 +61,8 @@ Description
     One log line per time step (for the step just converged, printed when
     the next one starts): active faces/faces, max penetration, normal and
     tangential force, Newton iterations mean/max, failed projections, and
-    the wall time spent in the condition (the slowest processor's).
+    the wall time spent in the condition (the slowest processor's) and, with
+    the explicit scheme, the relaxation factor the step ended with.
 
 Usage
     \table
@@ -69,7 +77,7 @@ Usage
         frictionCoeff    | Coulomb mu >= 0; 0: no tangential work   | no       | 0
         tangentialPenaltyScale | stick stiffness kt = min(k, this (2mu+lambda)/h), > 0 | no | 10
         contactScheme    | implicit or explicit                     | no       | implicit
-        relaxationFactor | traction under-relaxation, (0,1]         | no       | 0.5
+        relaxationFactor | under-relaxation, (0,1]: implicit: sliding friction traction; explicit: the traction's rf above | no | implicit 0.5, explicit 0.01
         evaluateAt       | faces or points (the paper)              | no       | faces
         surfaceMotion    | solidBodyMotionFunction dictionary       | no       | none
         searchRadius     | points farther from the tool are open    | no       | 5 face sizes
@@ -188,9 +196,10 @@ private:
         scalarField gap_;
         labelList openCount_;
 
-        //- Explicit scheme: Aitken's dynamic relaxation (Kuettler & Wall
-        //- 2008), the last residual and factor; reset every time step
-        vectorField residualPrev_;
+        //- Explicit scheme: the last change of the normal force and the
+        //- relaxation factor (relaxationFactor, halved while the force
+        //- oscillates with growing amplitude); reset every time step
+        scalar forceChange_;
         scalar omega_;
         labelList warmPatch_;
         label timeIndex_;

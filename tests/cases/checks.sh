@@ -146,24 +146,41 @@ check_compressed_tube_forces()
     echo "force = integral of the traction field; |F| = p x area to 1%"
 }
 
-# The implicit scheme converges for penaltyScale 0.1, 10 (above) and 1e4
+# Both schemes converge on the tutorial's B-nagata for penaltyScale 0.1, 10
+# and 1e4 (issue 3): stopped on the D tolerance before nCorrectors (20000),
+# within 5% of the penalty-corrected Lame, and the explicit scheme's mean
+# radial stress equal to the implicit one's (the same penalty law: 1e-4, the
+# csv's 6 digits and each run's D residual of 1e-9)
 check_compressed_tube_penalty()
 {
     cp -r "$top/tutorials/compressedTube" . && cd compressedTube && ./Allclean
-    local s ok=0 summary=""
-    for s in 0.1 1e4
+    local s scheme ok=0 summary="" mean_implicit
+    for s in 0.1 10 1e4
     do
-        ./Allrun -penaltyScale $s -only B-nagata > log.Allrun.$s 2>&1 \
-            || { tail -n 20 log.Allrun.$s; return 1; }
-        cp results.md results.$s.md
-        cat results.md
-        local it e
-        it=$(csv_field results.csv B-nagata outer_iterations)
-        e=$(csv_field results.csv B-nagata error)
-        # converged: stopped on the D tolerance before nCorrectors (20000)
-        within "$it" 1 19999 || { echo "FAIL: penaltyScale $s did not converge ($it iterations)"; ok=1; }
-        within "$e" -0.05 0.05 || { echo "FAIL: penaltyScale $s error $e"; ok=1; }
-        summary="$summary penaltyScale $s: $it iterations, error $e;"
+        for scheme in implicit explicit
+        do
+            ./Allrun -penaltyScale $s -scheme $scheme -only B-nagata > log.Allrun.$s.$scheme 2>&1 \
+                || { tail -n 20 log.Allrun.$s.$scheme; return 1; }
+            cp results.md results.$s.$scheme.md
+            cat results.md
+            local it e mean
+            it=$(csv_field results.csv B-nagata outer_iterations)
+            e=$(csv_field results.csv B-nagata error)
+            mean=$(csv_field results.csv B-nagata mean_MPa)
+            within "$it" 1 19999 || { echo "FAIL: $scheme, penaltyScale $s did not converge ($it iterations)"; ok=1; }
+            within "$e" -0.05 0.05 || { echo "FAIL: $scheme, penaltyScale $s error $e"; ok=1; }
+            if [ $scheme = implicit ]
+            then
+                mean_implicit=$mean
+            else
+                awk -v a=$mean_implicit -v b=$mean 'BEGIN {
+                        d = (b - a)/a; if (d < 0) d = -d
+                        printf "penaltyScale %s: mean radial stress implicit %s MPa, explicit %s MPa (%.1e apart)\n", s, a, b, d
+                        exit !(d <= 1e-4) }' s=$s \
+                    || { echo "FAIL: penaltyScale $s: the schemes disagree"; ok=1; }
+            fi
+            summary="$summary $scheme penaltyScale $s: $it iterations, error $e;"
+        done
     done
     echo "$summary"
     return $ok
@@ -416,22 +433,25 @@ check_bad_surface()
 
 # Partial contact (issue 3): a rigid cylinder (R = 50 mm, 40 facets of 1
 # degree, Nagata) pressed 0.1 mm into the top of a block (80 x 40 cells of
-# 0.5 mm): the contact edge lies inside the patch.  The implicit scheme must
-# converge (D 1e-9 before nCorrectors) with a settled contact width (the
-# explicit scheme still locks into a cycle here: issue 3 is open on it); the
-# contact half-width and peak pressure are compared with Hertz (plane strain
-# cylinder on a half-space, with the load the run produced):
+# 0.5 mm): the contact edge lies inside the patch.  Both schemes must
+# converge (D 1e-9 before nCorrectors) with a settled contact width, and
+# agree on the peak pressure (1e-4: the same penalty law, each stopped at a D
+# residual of 1e-9); the contact half-width and peak pressure are compared
+# with Hertz (plane strain cylinder on a half-space, with the load the run
+# produced):
 #     a = sqrt(4 P' R/(pi E*)),  p0 = 2 P'/(pi a),  E* = E/(1 - nu^2)
-# The half-width counts the faces under pressure (+- half a face, 0.25 mm); the
-# block is 20 mm deep, not a half-space: 5% on p0.
+# The half-width counts the faces under pressure, above 1e-3 of the peak (+-
+# half a face, 0.25 mm; the explicit scheme's released faces ease off
+# gradually and may still carry a few Pa when D has converged); the block is
+# 20 mm deep, not a half-space: 5% on p0.
 check_partial_contact()
 {
-    local scheme ok=0 summary=""
+    local scheme ok=0 summary="" peaks=""
     mkdir -p constant/triSurface
     make_indenter
     blockMesh > log.blockMesh 2>&1 || return 1
     cp 0/D D.orig
-    for scheme in implicit
+    for scheme in implicit explicit
     do
         rm -rf 1 postProcessing
         cp D.orig 0/D
@@ -440,10 +460,11 @@ check_partial_contact()
         local iters line
         iters=$(grep -c 'Solving for Dx' log.$scheme)
         line=$(awk -v iters=$iters -v scheme=$scheme 'NR > 1 {
-                if ($8 > 0) { n++; F += -$10*$13 }
+                p[NR] = $8; F += -$10*$13
                 if ($8 > pmax) pmax = $8
             }
             END {
+                for (i in p) if (p[i] > 1e-3*pmax) n++
                 E = 2e8; nu = 0.3; R = 0.05; t = 0.001; w = 0.0005
                 Es = E/(1 - nu*nu); P = F/t
                 a = sqrt(4*P*R/(3.141592653589793*Es)); p0 = 2*P/(3.141592653589793*a)
@@ -456,8 +477,12 @@ check_partial_contact()
         echo "$line"
         [ $status = 0 ] || { echo "FAIL: $scheme"; ok=1; }
         summary="$summary $line;"
+        peaks="$peaks $(awk 'NR > 1 && $8 > p { p = $8 } END { printf "%.10g", p }' postProcessing/contact/1/top_faces.dat)"
     done
     echo "$summary"
+    echo "$peaks" | awk '{ d = ($1 - $2)/$1; if (d < 0) d = -d
+        printf "peak pressure implicit %.10g Pa, explicit %.10g Pa: %.1e apart\n", $1, $2, d
+        exit !(d <= 1e-4) }' || ok=1
     return $ok
 }
 
