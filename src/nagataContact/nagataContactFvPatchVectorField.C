@@ -334,6 +334,21 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     if (dict.found("value"))
     {
         fvPatchVectorField::operator=(vectorField("value", dict, n));
+        if (positionKnown_ && frictionCoeff_ > 0)
+        {
+            // the body points as evaluate() places them, from the written
+            // value: then the first iteration after a restart sees them
+            // exactly where they are anchored (zero slip, as in the
+            // uninterrupted run), not 1e-10 off (the written precision),
+            // which k_t turns into 1e-6 of the traction
+            const septernion motion =
+                motion_.valid() ? motion_->transformation() : septernion::I;
+            const vectorField x(p.Cf() + *this);
+            forAll(x, i)
+            {
+                position_[i] = motion.invTransformPoint(x[i]);
+            }
+        }
     }
     else
     {
@@ -923,6 +938,32 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         std::chrono::steady_clock::now() - started
     ).count();
     directionMixedFvPatchVectorField::updateCoeffs();
+}
+
+
+// updateCoeffs sees the body points before the solve; the solve then moves
+// them on.  A step's friction history must be anchored where the step
+// converged, after its last solve: anchored one solve early, the next step's
+// first trial traction is off by k_t times that solve's move (up to 4e-4 of
+// mu p on the half-tube, inside the cone: faces that slid were called stuck
+// and held with k_t while the body was dragged on).
+void Foam::nagataContactFvPatchVectorField::evaluate
+(
+    const Pstream::commsTypes commsType
+)
+{
+    directionMixedFvPatchVectorField::evaluate(commsType);
+    if (frictionCoeff_ > 0)
+    {
+        const septernion motion =
+            motion_.valid() ? motion_->transformation() : septernion::I;
+        const vectorField x(patch().Cf() + *this);
+        forAll(x, i)
+        {
+            position_[i] = motion.invTransformPoint(x[i]);
+        }
+        positionKnown_ = true;
+    }
 }
 
 

@@ -358,6 +358,14 @@ public:
 
             virtual void updateCoeffs();
 
+            //- After each solve: the body points where it left them (the
+            //- friction history's anchor at the end of a step)
+            virtual void evaluate
+            (
+                const Pstream::commsTypes commsType =
+                    Pstream::commsTypes::blocking
+            );
+
         // I-O
 
             virtual void write(Ostream&) const;

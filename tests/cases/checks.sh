@@ -580,8 +580,13 @@ check_moving_tool()
 
 # Exact restart (issues 3, 5): the sliding block run to the end, and again
 # stopped at t = 3 (written) and restarted from there: the contact forces
-# and D at t = 6 agree to 1e-10 relative, and the outer iterations add up.
-# The friction history lives in D's boundary entries, so nothing is lost.
+# and D at t = 6 agree to 1e-10 relative.  The friction history lives in D's
+# boundary entries, so nothing is lost.  The outer iterations are reported,
+# not compared: solidDisplacementFoam builds its first explicit stress term
+# at startup in another form than inside its loop (div(sigmaD) minus the
+# Laplacian), so the restarted step's first solve starts from another
+# residual (0.93897 against 0.93846) and its step may take other iterations
+# to the same converged state (141 instead of 118; the steps after it equal).
 check_restart()
 {
     sed -i "s/DRAG/1e-3/" 0/D
@@ -610,8 +615,8 @@ check_restart()
         { x = $1; y = $2; s = (x > 0 ? x : -x); if (s > dmax) dmax = s
           d = x - y; if (d < 0) d = -d; if (d > ddiff) ddiff = d; n++ }
         END {
-            printf "restart at t = 3: forces differ by %.2e relative, D by %.2e relative (%d values); outer iterations %d = %d + %d\n", fdiff/fmax, ddiff/dmax, n, a, b, c
-            exit !(fdiff <= 1e-10*fmax && ddiff <= 1e-10*dmax && n > 0 && a == b + c)
+            printf "restart at t = 3: forces differ by %.2e relative, D by %.2e relative (%d values); outer iterations %d uninterrupted, %d + %d restarted\n", fdiff/fmax, ddiff/dmax, n, a, b, c
+            exit !(fdiff <= 1e-10*fmax && ddiff <= 1e-10*dmax && n > 0)
         }' forces.txt D.txt
 }
 
@@ -728,8 +733,9 @@ check_parallel_restart()
 # dragged 4 mm past the edge of a plane that ends under it (faces leave the
 # surface: fewer active faces, no failure), and the plane built with a
 # sliver (aspect 2.5e-6) right under the face centres (the two-triangle
-# plane's force to 1e-8).  Near-antiparallel normals and coarse surfaces
-# are covered by the core tests and the compressed tube (26 triangles).
+# plane's force to 1e-8), and the plane split at a thin fin whose sides'
+# normals are near-antiparallel (the two-triangle plane's force to 1e-8).
+# A coarse curved surface: check_coarse_tube.
 check_extremes()
 {
     foamDictionary -entry endTime -set 3 system/controlDict > /dev/null
@@ -809,6 +815,22 @@ check_extremes()
             print "endsolid plane"
         }' > surface.sliver.stl
     run sliver 1e-3 0.3
+    # near-antiparallel normals: the plane split at a thin fin 10 mm beside
+    # the block (x = 15 mm, 5 mm high, 0.2 mm wide at its foot), whose two
+    # sides' normals are 177.7 degrees apart at the ridge and 89 degrees off
+    # the plane's at the foot: creases, so the plane under the block stays
+    # exactly flat
+    awk 'function v(x, y, z) { printf "      vertex %s %s %s\n", x, y, z }
+        function quad(x0, y0, x1, y1) {   # from (x0, y0) to (x1, y1), all z
+            printf "  facet normal 0 0 0\n    outer loop\n"; v(x0, y0, -0.01); v(x0, y0, 0.02); v(x1, y1, 0.02); printf "    endloop\n  endfacet\n"
+            printf "  facet normal 0 0 0\n    outer loop\n"; v(x0, y0, -0.01); v(x1, y1, 0.02); v(x1, y1, -0.01); printf "    endloop\n  endfacet\n"
+        }
+        BEGIN {
+            print "solid plane"
+            quad(-0.02, 0, 0.0149, 0); quad(0.0149, 0, 0.015, 0.005); quad(0.015, 0.005, 0.0151, 0); quad(0.0151, 0, 0.02, 0)
+            print "endsolid plane"
+        }' > surface.fin.stl
+    run fin 1e-3 0.3
     run plane 1e-3 0.3
     local act0 act1
     act0=$(awk '!/^#/ { print $13; exit }' slideOff/postProcessing/contact/0/bottom.dat)
@@ -820,7 +842,62 @@ check_extremes()
         <(force_columns sliver/postProcessing/contact/0/bottom.dat) | max_rel_diff)
     echo "sliver plane: forces differ from the two-triangle plane by $f relative"
     within "$f" 0 1e-8 || { echo "FAIL: sliver plane force differs by $f (limit 1e-8)"; ok=1; }
-    [ "$ok" = 0 ] && echo "$n extreme runs: each converged or warned that it did not, finite, |Ft| <= mu Fn; slide-off and sliver fine"
+    grep -m1 'triangles' fin/log.solidDisplacementFoam | sed 's/^ *//'
+    f=$(paste -d' ' <(force_columns plane/postProcessing/contact/0/bottom.dat) \
+        <(force_columns fin/postProcessing/contact/0/bottom.dat) | max_rel_diff)
+    echo "plane with a fin (near-antiparallel normals): forces differ from the two-triangle plane by $f relative"
+    within "$f" 0 1e-8 || { echo "FAIL: fin plane force differs by $f (limit 1e-8)"; ok=1; }
+    [ "$ok" = 0 ] && echo "$n extreme runs: each converged or warned that it did not, finite, |Ft| <= mu Fn; slide-off, sliver and fin fine"
+    return $ok
+}
+
+# The extremes, continued (issue 4): the half-tube tutorial on a coarse tube
+# of 60 triangles (gmsh lc 2.5; the tutorial's have 582 and 2484), pressed
+# and slid 1 along the axis in 10 increments, Nagata and flat.  Each step
+# must converge before nCorrectors with no warning, the output stay finite,
+# the normal force positive, and |Ft| <= mu/sqrt(1 + mu^2) sum(|t| A) (the
+# Coulomb bound |t_t| <= mu p summed over the faces, at the last step, with
+# |t|^2 = p^2 + |t_t|^2: the faces file's pressure is along the face normal,
+# not the tool's; the tutorial's own check, Ft/Fn within 2% of mu, holds for
+# the vector sums of its fine tubes only).
+check_coarse_tube()
+{
+    nagata_need_packages gmsh
+    cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean > /dev/null 2>&1
+    local ok=0 model
+    for model in nagata flat
+    do
+        rm -rf $model && mkdir -p $model/constant/triSurface
+        cp -r 0 system $model/ && cp constant/*Properties $model/constant/
+        gmsh -2 -setnumber lc 2.5 halfTube.geo -format vtk -o $model/constant/triSurface/halfTube.vtk \
+            > $model/log.gmsh 2>&1 || { echo "FAIL: gmsh"; return 1; }
+        (
+            cd $model
+            foamDictionary -entry boundaryField.bottom.surfaceModel -set $model 0/D > /dev/null
+            foamDictionary -entry endTime -set 11 system/controlDict > /dev/null
+            foamDictionary -entry writeInterval -set 11 system/controlDict > /dev/null
+            foamDictionary -entry functions.contact.writeFields -set true system/controlDict > /dev/null
+            blockMesh > log.blockMesh 2>&1 && solidDisplacementFoam > log.solidDisplacementFoam 2>&1
+        ) || { echo "FAIL: $model: the solver failed"; tail -n 8 $model/log.solidDisplacementFoam; ok=1; continue; }
+        local log=$model/log.solidDisplacementFoam tris iters
+        tris=$(sed -n 's/.*surface halfTube.vtk: \([0-9]*\) triangles.*/\1/p' $log)
+        iters=$(awk '/^Iteration:/ { if (c) printf "%d ", c; c = 0 } /Solving for Dx/ { c++ } END { printf "%d", c }' $log)
+        if grep -q 'without D converging' $log || grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' \
+            $model/postProcessing/contact/0/bottom.dat $model/postProcessing/contact/11/bottom_faces.dat
+        then
+            echo "FAIL: $model: a step did not converge, or NaN/Inf in the output"; ok=1
+        fi
+        awk -v model=$model -v tris=$tris -v iters="$iters" -v mu=0.1 '
+            FNR == NR { if (!/^#/) { fn = sqrt($5^2 + $6^2 + $7^2); ft = sqrt($8^2 + $9^2 + $10^2) }; next }
+            !/^#/ { ta += sqrt($9^2 + $10^2 + $11^2)*$13 }
+            END {
+                bound = mu/sqrt(1 + mu*mu)*ta
+                printf "%s, %d triangles: last step Fn %.6g, Ft %.6g <= mu/sqrt(1 + mu^2) sum(|t| A) %.6g; outer iterations per step %s\n", model, tris, fn, ft, bound, iters
+                exit !(fn > 0 && ft <= bound*(1 + 1e-5))
+            }' $model/postProcessing/contact/0/bottom.dat $model/postProcessing/contact/11/bottom_faces.dat \
+            || { echo "FAIL: $model"; ok=1; }
+    done
+    [ "$ok" = 0 ] && echo "coarse tube (60 triangles), Nagata and flat: every step converged, finite, |Ft| within the Coulomb bound"
     return $ok
 }
 

@@ -53,6 +53,29 @@ static void test_stick_and_slip(void **state)
     assert_true(fabs(fabs(r.traction_t[1])/r.pressure - 0.5) < 1e-15);
 }
 
+static void test_trial_on_the_cone_slips(void **state)
+{
+    (void)state;
+    /* p = 1, mu = 0.5: limit 0.5.  A carried traction 2e-5 below the limit
+     * (a slid point that has not moved yet) is on the cone: slipping, its
+     * traction kept; 1e-3 below is inside: sticking */
+    ng_contact_law law = {1e3, 100, 0.5};
+    double x[3] = {0, 0, 0};
+    ng_contact_result r;
+    ng_contact_history on = {{0.5*(1 - 2e-5), 0, 0}, {0, 0, 0}};
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, x, &on, &r), NG_OK);
+    assert_true(r.slipping);
+    assert_true(fabs(r.traction_t[0] - 0.5*(1 - 2e-5)) < 1e-15);
+    ng_contact_history inside = {{0.5*(1 - 1e-3), 0, 0}, {0, 0, 0}};
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, x, &inside, &r), NG_OK);
+    assert_false(r.slipping);
+    /* no traction and no pressure-free limit: zero trial sticks, no 0/0 */
+    ng_contact_history none = {{0, 0, 0}, {0, 0, 0}};
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, x, &none, &r), NG_OK);
+    assert_false(r.slipping);
+    assert_true(r.traction_t[0] == 0 && r.traction_t[1] == 0 && r.traction_t[2] == 0);
+}
+
 static void test_history_on_new_plane(void **state)
 {
     (void)state;
@@ -103,6 +126,7 @@ int run_contact_tests(void)
         cmocka_unit_test(test_penalty_pressure),
         cmocka_unit_test(test_frictionless_has_no_tangential_part),
         cmocka_unit_test(test_stick_and_slip),
+        cmocka_unit_test(test_trial_on_the_cone_slips),
         cmocka_unit_test(test_history_on_new_plane),
         cmocka_unit_test(test_moving_tool_drags),
         cmocka_unit_test(test_invalid_law),

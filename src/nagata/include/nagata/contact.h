@@ -17,6 +17,11 @@
 extern "C" {
 #endif
 
+/* Relative distance below the Coulomb limit mu p within which a trial
+ * traction counts as on the cone, slipping: a carried traction matches its
+ * limit only to the outer iterations' tolerance */
+#define NG_CONE_TOLERANCE 1e-4
+
 typedef struct ng_contact_law
 {
     double penalty;             /* normal penalty k_n > 0: p = k_n max(0, -gap) */
@@ -34,7 +39,7 @@ typedef struct ng_contact_history
 typedef struct ng_contact_result
 {
     int active;                 /* gap < 0: in contact */
-    int slipping;               /* on the Coulomb cone (active, friction > 0) */
+    int slipping;               /* on the Coulomb cone, to NG_CONE_TOLERANCE (active, friction > 0) */
     double pressure;            /* p >= 0 */
     double traction_t[3];       /* tangential traction, in the tangent plane of m */
     double traction[3];         /* p m + traction_t */
