@@ -191,8 +191,9 @@ check_compressed_tube_penalty()
 # flat's on the same tube, mean normal force within 2% of Nagata on the
 # 2442-triangle tube, Ft/Fn within 2% of mu = 0.1 on both tubes.  The outer
 # iterations per increment are printed for Nagata and flat: the issue asks
-# Nagata's to be no higher, which it is not yet (1-2% higher, issue 4 open),
-# so they are reported, not asserted.
+# Nagata's to be no higher; it is on 582 triangles (225.6 against 231.3) but
+# not on 2484 (222.4 against 188.7; issue 4 open), so they are reported, not
+# asserted.
 check_half_tube()
 {
     cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean
