@@ -610,6 +610,14 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     // h: the size of the patch cells normal to the face, twice the distance
     // from the cell centre to the face (1/deltaCoeffs)
     const scalarField h(2/deltaCoeffs);
+    // the normal penalty k and the stick stiffness kt, per face
+    const scalarField k
+    (
+        penaltyFactor_ > 0
+      ? scalarField(penaltyFactor_/rho)
+      : scalarField(penaltyScale_*twoMuLambda/h)
+    );
+    const scalarField kt(min(k, tangentialPenaltyScale_*twoMuLambda/h));
     const fvPatchField<symmTensor>& sigmaD =
         patch().lookupPatchField<volSymmTensorField, symmTensor>("sigmaD");
 
@@ -731,12 +739,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         {
             continue;
         }
-        const scalar k =
-            penaltyFactor_ > 0
-          ? penaltyFactor_/rho[i]
-          : penaltyScale_*twoMuLambda[i]/h[i];
-        const scalar kt = min(k, tangentialPenaltyScale_*twoMuLambda[i]/h[i]);
-        const ng_contact_law law = {k, kt, frictionCoeff_};
+        const ng_contact_law law = {k[i], kt[i], frictionCoeff_};
         const vector mt = motion.r().invTransform(m[i]);
         const double mm[3] = {mt.x(), mt.y(), mt.z()};
         const double xp[3] = {pos[i].x(), pos[i].y(), pos[i].z()};
@@ -781,9 +784,9 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
               : Zero
             );
             // trial = transported history - kt slip, so history = trial + kt slip
-            const vector history(tT[i] + kt*slip);
+            const vector history(tT[i] + kt[i]*slip);
             stick[i] = true;
-            stickTarget[i] = (Pt & D0[i]) - slip + history/kt;
+            stickTarget[i] = (Pt & D0[i]) - slip + history/kt[i];
         }
         ++summary_.activePoints;
         summary_.area += magSf[i];
@@ -812,14 +815,8 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         {
             if (active_[i] > 0.5)
             {
-                const scalar k =
-                    penaltyFactor_ > 0
-                  ? penaltyFactor_/rho[i]
-                  : penaltyScale_*twoMuLambda[i]/h[i];
-                const scalar kt =
-                    min(k, tangentialPenaltyScale_*twoMuLambda[i]/h[i]);
                 const scalar K = twoMuLambda[i]*deltaCoeffs[i];
-                const scalar f = k/(k + K), ft = kt/(kt + K);
+                const scalar f = k[i]/(k[i] + K), ft = kt[i]/(kt[i] + K);
                 valueFraction()[i] =
                     stick[i]
                   ? symmTensor(f*sqr(m[i]) + ft*(symmTensor::I - sqr(m[i])))
@@ -877,27 +874,17 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             }
             const scalar pOld = max(tOld[i] & m[i], scalar(0));
             const vector tTOld((I - sqr(m[i])) & tOld[i]);
-            scalar p = 0;
-            vector tt(Zero);
+            const scalar p = max
+            (
+                pOld + omega_*K/(K + k[i])*(-k[i]*gap[i] - pOld),
+                scalar(0)
+            );
+            const scalar ft = stickExplicit[i] ? K/(K + kt[i]) : 1;
+            vector tt(tTOld + omega_*ft*(tT[i] - tTOld));
+            const scalar limit = frictionCoeff_*p;
+            if (mag(tt) > limit)
             {
-                const scalar k =
-                    penaltyFactor_ > 0
-                  ? penaltyFactor_/rho[i]
-                  : penaltyScale_*twoMuLambda[i]/h[i];
-                const scalar kt =
-                    min(k, tangentialPenaltyScale_*twoMuLambda[i]/h[i]);
-                p = max
-                (
-                    pOld + omega_*K/(K + k)*(-k*gap[i] - pOld),
-                    scalar(0)
-                );
-                const scalar ft = stickExplicit[i] ? K/(K + kt) : 1;
-                tt = tTOld + omega_*ft*(tT[i] - tTOld);
-                const scalar limit = frictionCoeff_*p;
-                if (mag(tt) > limit)
-                {
-                    tt *= limit/mag(tt);
-                }
+                tt *= limit/mag(tt);
             }
             t[i] = p*m[i] + tt;
             dF += (p - pOld)*magSf[i];
