@@ -232,7 +232,7 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
             << " max " << s.newtonMax << ", failed " << s.failed
             << ", condition " << returnReduce(seconds_, maxOp<scalar>())
             << " s";
-        if (!implicit_)
+        if (!implicit_ || frictionCoeff_ > 0)
         {
             Info<< ", relaxation " << omega_;
         }
@@ -263,6 +263,29 @@ void Foam::nagataContactFvPatchVectorField::trimSolverPerformance() const
         internalField().name()
     );
 }
+
+// A relaxation factor above the stability limit of the relaxed iteration
+// shows as an oscillation of the relaxed force (here its change dF of total
+// F, summed over the processors) that changes sign and grows: halve the
+// factor then, for the rest of the step.  Changes below 1e-3 of the force
+// are round-off and the solver's own noise near convergence.  Not below
+// floor: a face entering or leaving contact also makes such a change.
+void Foam::nagataContactFvPatchVectorField::watchRelaxation
+(
+    scalar dF,
+    scalar F,
+    const scalar floor
+)
+{
+    reduce(dF, sumOp<scalar>());
+    reduce(F, sumOp<scalar>());
+    if (dF*forceChange_ < 0 && mag(dF) > mag(forceChange_) && mag(dF) > 1e-3*F)
+    {
+        omega_ = max(0.5*omega_, floor);
+    }
+    forceChange_ = dF;
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -796,16 +819,24 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     if (implicit_ && frictionCoeff_ > 0)
     {
         // relax the explicit tangential traction of sliding faces between
-        // outer iterations
+        // outer iterations, the factor watched as in the explicit scheme,
+        // down to a quarter of relaxationFactor: 0.5 let the sliding and
+        // sticking faces of the half-tube with angle-weighted normals cycle
+        // for 20000 iterations, 0.4 converged; halving without a floor
+        // doubled the sliding block's iterations at relaxationFactor 0.01
+        // and frictionCoeff 1 (each contact change read as an oscillation)
+        scalar dF = 0, F = 0;
         forAll(tT, i)
         {
             if (!stick[i])
             {
-                tT[i] =
-                    relaxationFactor_*tT[i]
-                  + (1 - relaxationFactor_)*tractionT_[i]/rho[i];
+                const vector tTOld(tractionT_[i]/rho[i]);
+                tT[i] = omega_*tT[i] + (1 - omega_)*tTOld;
+                dF += (mag(tT[i]) - mag(tTOld))*magSf[i];
             }
+            F += mag(tT[i])*magSf[i];
         }
+        watchRelaxation(dF, F, 0.5*relaxationFactor_);
     }
 
     // The boundary condition
@@ -894,17 +925,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         {
             F += mag(t[i] & m[i])*magSf[i];
         }
-        reduce(dF, sumOp<scalar>());
-        reduce(F, sumOp<scalar>());
-        if
-        (
-            dF*forceChange_ < 0 && mag(dF) > mag(forceChange_)
-         && mag(dF) > 1e-3*F
-        )
-        {
-            omega_ *= 0.5;
-        }
-        forceChange_ = dF;
+        watchRelaxation(dF, F, 0);
         valueFraction() = Zero;
         refValue() = D0;
         refGrad() = (t - S)/twoMuLambda;

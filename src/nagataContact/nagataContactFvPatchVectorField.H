@@ -62,7 +62,8 @@ Description
     the next one starts): active faces/faces, max penetration, normal and
     tangential force, Newton iterations mean/max, failed projections, and
     the wall time spent in the condition (the slowest processor's) and, with
-    the explicit scheme, the relaxation factor the step ended with.
+    the explicit scheme or friction, the relaxation factor the step ended
+    with.
 
 Usage
     \table
@@ -77,7 +78,7 @@ Usage
         frictionCoeff    | Coulomb mu >= 0; 0: no tangential work   | no       | 0
         tangentialPenaltyScale | stick stiffness kt = min(k, this (2mu+lambda)/h), > 0 | no | 10
         contactScheme    | implicit or explicit                     | no       | implicit
-        relaxationFactor | under-relaxation, (0,1]: implicit: sliding friction traction; explicit: the traction's rf above | no | implicit 0.5, explicit 0.01
+        relaxationFactor | under-relaxation, (0,1], halved while the relaxed force oscillates: implicit: sliding friction traction; explicit: the traction's rf above | no | implicit 0.5, explicit 0.01
         evaluateAt       | faces or points (the paper)              | no       | faces
         surfaceMotion    | solidBodyMotionFunction dictionary       | no       | none
         searchRadius     | points farther from the tool are open    | no       | 5 face sizes
@@ -196,9 +197,10 @@ private:
         scalarField gap_;
         labelList openCount_;
 
-        //- Explicit scheme: the last change of the normal force and the
-        //- relaxation factor (relaxationFactor, halved while the force
-        //- oscillates with growing amplitude); reset every time step
+        //- The relaxed force's last change (explicit scheme: normal force;
+        //- implicit: sliding friction) and the relaxation factor
+        //- (relaxationFactor, halved while that force oscillates with
+        //- growing amplitude); reset every time step
         scalar forceChange_;
         scalar omega_;
         labelList warmPatch_;
@@ -234,6 +236,11 @@ private:
 
         //- Start of a new time step: commit the friction history, log
         void beginTimeStep();
+
+        //- Halve the relaxation factor, not below floor, when the relaxed
+        //- force (change dF, total F, this processor's parts) oscillates
+        //- with growing amplitude
+        void watchRelaxation(scalar dF, scalar F, const scalar floor);
 
         //- Drop the field's solves so far from the mesh's solver
         //- performance dictionary (the coming solve is kept)

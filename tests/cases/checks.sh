@@ -587,7 +587,7 @@ check_moving_tool()
 # at startup in another form than inside its loop (div(sigmaD) minus the
 # Laplacian), so the restarted step's first solve starts from another
 # residual (0.93897 against 0.93846) and its step may take other iterations
-# to the same converged state (141 instead of 118; the steps after it equal).
+# to the same converged state (148 instead of 130; the steps after it equal).
 check_restart()
 {
     sed -i "s/DRAG/1e-3/" 0/D
