@@ -820,7 +820,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     {
         // relax the explicit tangential traction of sliding faces between
         // outer iterations, the factor watched as in the explicit scheme,
-        // down to a quarter of relaxationFactor: 0.5 let the sliding and
+        // down to half of relaxationFactor: 0.5 let the sliding and
         // sticking faces of the half-tube with angle-weighted normals cycle
         // for 20000 iterations, 0.4 converged; halving without a floor
         // doubled the sliding block's iterations at relaxationFactor 0.01
@@ -882,14 +882,14 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         // is larger than the local one: stable for rf below about twice
         // their ratio (5e-3 on the tutorial's thin tube, 0.1 on the block of
         // the partial contact), the same rf for every penalty (penaltyScale
-        // 1e4 would need a plain factor of 5e-7 on the tube).  An rf above
-        // the limit shows as an oscillation of the normal force that grows:
-        // rf is halved then (changes below 1e-3 of the force are noise).  Active faces follow the
+        // 1e4 would need a plain factor of 5e-7 on the tube); an rf above
+        // the limit is halved (watchRelaxation).  Active faces follow the
         // linear law -k g also where the gap has just opened (the hysteresis
         // holds them): the pressure then eases off smoothly instead of
         // dropping, kept non-negative (no adhesion); released faces relax
-        // to zero by rf; friction relaxes the same way towards the return-
-        // mapped traction, by K/(K + kt) while sticking, capped by mu p.
+        // to zero by relaxationFactor; friction relaxes like the pressure
+        // towards the return-mapped traction, by K/(K + kt) while sticking,
+        // capped by mu p.
         const vectorField tOld(traction_/rho);
         vectorField t(size(), Zero);
         scalar dF = 0;
