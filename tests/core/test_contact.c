@@ -69,7 +69,7 @@ static void test_trial_on_the_cone_slips(void **state)
     ng_contact_history inside = {{0.5*(1 - 1e-3), 0, 0}, {0, 0, 0}};
     assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, x, &inside, &r), NG_OK);
     assert_false(r.slipping);
-    /* no traction and no pressure-free limit: zero trial sticks, no 0/0 */
+    /* a zero trial (no history, no slip) sticks: no 0/0 */
     ng_contact_history none = {{0, 0, 0}, {0, 0, 0}};
     assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, x, &none, &r), NG_OK);
     assert_false(r.slipping);
