@@ -675,44 +675,44 @@ check_parallel_restart()
 {
     foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
     blockMesh > log.blockMesh 2>&1 || return 1
-    local ok=0 f D line summary=""
+    local ok=0 line summary=""
+    # two copies of the block dragged by $3: $1 run to t = 6 and $2 to t = 3,
+    # on $4 ranks, $2 then set to continue to t = 6
+    run_and_stop()
+    {
+        mkdir "$1" "$2"
+        cp -r 0 constant system "$1"/ && sed -i "s/DRAG/$3/" "$1/0/D"
+        cp -r "$1/0" constant system "$2"/
+        nagata_solve "$1" "$4" || return 1
+        foamDictionary -entry endTime -set 3 "$2/system/controlDict" > /dev/null
+        nagata_solve "$2" "$4" || return 1
+        foamDictionary -entry endTime -set 6 "$2/system/controlDict" > /dev/null
+        foamDictionary -entry startFrom -set latestTime "$2/system/controlDict" > /dev/null
+    }
+    # the last force rows and D at t = 6 of $1 and $2 within $3: "$4 $f, D by $D"
+    compare()
+    {
+        local f D
+        f=$(paste -d' ' <(tail -n 1 "$1/postProcessing/contact/0/bottom.dat" | force_columns /dev/stdin) \
+            <(tail -n 1 "$2/postProcessing/contact/3/bottom.dat" | force_columns /dev/stdin) | max_rel_diff)
+        D=$(paste -d' ' <(field_values "$1/6/D") <(field_values "$2/6/D") | max_rel_diff)
+        line="$4 $f, D by $D"
+        echo "$line"
+        within "$f" 0 "$3" && within "$D" 0 "$3" || { echo "FAIL: $line (limit $3)"; ok=1; }
+    }
     # (a)
-    mkdir full half
-    cp -r 0 constant system full/ && sed -i "s/DRAG/1e-3/" full/0/D
-    cp -r full/0 constant system half/
-    nagata_solve full 2 || return 1
-    foamDictionary -entry endTime -set 3 half/system/controlDict > /dev/null
-    nagata_solve half 2 || return 1
-    foamDictionary -entry endTime -set 6 half/system/controlDict > /dev/null
-    foamDictionary -entry startFrom -set latestTime half/system/controlDict > /dev/null
+    run_and_stop full half 1e-3 2 || return 1
     nagata_solve half 2 restart || return 1
-    f=$(paste -d' ' <(tail -n 1 full/postProcessing/contact/0/bottom.dat | force_columns /dev/stdin) \
-        <(tail -n 1 half/postProcessing/contact/3/bottom.dat | force_columns /dev/stdin) | max_rel_diff)
-    D=$(paste -d' ' <(field_values full/6/D) <(field_values half/6/D) | max_rel_diff)
-    line="2 ranks stopped at t = 3 and restarted: forces differ by $f, D by $D"
-    echo "$line"
-    within "$f" 0 1e-10 && within "$D" 0 1e-10 || { echo "FAIL: $line (limit 1e-10)"; ok=1; }
+    compare full half 1e-10 "2 ranks stopped at t = 3 and restarted: forces differ by"
     summary="$line;"
     # (b)
-    mkdir stuck stuckHalf
-    cp -r 0 constant system stuck/ && sed -i "s/DRAG/2e-6/" stuck/0/D
-    cp -r stuck/0 constant system stuckHalf/
-    nagata_solve stuck 1 || return 1
-    foamDictionary -entry endTime -set 3 stuckHalf/system/controlDict > /dev/null
-    nagata_solve stuckHalf 1 || return 1
-    foamDictionary -entry endTime -set 6 stuckHalf/system/controlDict > /dev/null
-    foamDictionary -entry startFrom -set latestTime stuckHalf/system/controlDict > /dev/null
+    run_and_stop stuck stuckHalf 2e-6 1 || return 1
     printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod metis;\n' \
         > stuckHalf/system/decomposeParDict
     (cd stuckHalf && decomposePar -latestTime > log.decomposePar 2>&1) || { tail -n 20 stuckHalf/log.decomposePar; return 1; }
     mv stuckHalf/postProcessing stuckHalf/postProcessing.serial
     nagata_solve stuckHalf 2 restart || return 1
-    f=$(paste -d' ' <(tail -n 1 stuck/postProcessing/contact/0/bottom.dat | force_columns /dev/stdin) \
-        <(tail -n 1 stuckHalf/postProcessing/contact/3/bottom.dat | force_columns /dev/stdin) | max_rel_diff)
-    D=$(paste -d' ' <(field_values stuck/6/D) <(field_values stuckHalf/6/D) | max_rel_diff)
-    line="stuck block serial to t = 3, decomposePar, 2 ranks to t = 6, reconstructPar: forces differ from serial by $f, D by $D"
-    echo "$line"
-    within "$f" 0 1e-7 && within "$D" 0 1e-7 || { echo "FAIL: $line (limit 1e-7)"; ok=1; }
+    compare stuck stuckHalf 1e-7 "stuck block serial to t = 3, decomposePar, 2 ranks to t = 6, reconstructPar: forces differ from serial by"
     echo "$summary $line"
     return $ok
 }
@@ -725,7 +725,7 @@ check_parallel_restart()
 # the pressure by the outer-iteration tolerance; relaxationFactor 0.01
 # ends 3.2e-6 above mu), and
 # either converge each step (D residual 1e-8 before nCorrectors) or say that
-# it did not: with friction, penaltyScale 1e4 needs 600-700 outer
+# it did not: with friction, penaltyScale 1e4 needs 613 and 130 outer
 # iterations on the sliding steps (82 on the pressing one), so with
 # nCorrectors 300 it must print the condition's warning for each step that
 # reaches it; 1e6 converges within 300 (the stick stiffness is capped by
