@@ -125,8 +125,7 @@ void Foam::nagataContactFvPatchVectorField::project
 )
 {
     const ng_surface* surf = surface().surface();
-    const septernion motion =
-        motion_.valid() ? motion_->transformation() : septernion::I;
+    const septernion motion = toolTransformation();
 
     // Evaluation points: deformed face centres, or deformed patch points
     pointField x;
@@ -364,13 +363,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
             // exactly where they are anchored (zero slip, as in the
             // uninterrupted run), not 1e-10 off (the written precision),
             // which k_t turns into 1e-6 of the traction
-            const septernion motion =
-                motion_.valid() ? motion_->transformation() : septernion::I;
-            const vectorField x(p.Cf() + *this);
-            forAll(x, i)
-            {
-                position_[i] = motion.invTransformPoint(x[i]);
-            }
+            anchorAtFaces();
         }
     }
     else
@@ -739,8 +732,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     }
 
     // Contact law per face, in the tool's frame for the friction history
-    const septernion motion =
-        motion_.valid() ? motion_->transformation() : septernion::I;
+    const septernion motion = toolTransformation();
     vectorField tN(size(), Zero), tT(size(), Zero);
     // implicit scheme, faces that stick: the tangential displacement they
     // are held at, D_t - slip + t_history/k (a Robin condition like the
@@ -892,7 +884,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         // capped by mu p.
         const vectorField tOld(traction_/rho);
         vectorField t(size(), Zero);
-        scalar dF = 0;
+        scalar dF = 0, F = 0;
         forAll(t, i)
         {
             const scalar K = twoMuLambda[i]*deltaCoeffs[i];
@@ -901,6 +893,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
                 // released, or beyond the search radius: the traction eases
                 // off by relaxationFactor, whatever the active faces need
                 t[i] = (1 - relaxationFactor_)*tOld[i];
+                F += mag(t[i] & m[i])*magSf[i];
                 continue;
             }
             const scalar pOld = max(tOld[i] & m[i], scalar(0));
@@ -919,11 +912,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             }
             t[i] = p*m[i] + tt;
             dF += (p - pOld)*magSf[i];
-        }
-        scalar F = 0;
-        forAll(t, i)
-        {
-            F += mag(t[i] & m[i])*magSf[i];
+            F += p*magSf[i];
         }
         watchRelaxation(dF, F, 0);
         valueFraction() = Zero;
@@ -963,14 +952,19 @@ void Foam::nagataContactFvPatchVectorField::evaluate
     directionMixedFvPatchVectorField::evaluate(commsType);
     if (frictionCoeff_ > 0)
     {
-        const septernion motion =
-            motion_.valid() ? motion_->transformation() : septernion::I;
-        const vectorField x(patch().Cf() + *this);
-        forAll(x, i)
-        {
-            position_[i] = motion.invTransformPoint(x[i]);
-        }
+        anchorAtFaces();
         positionKnown_ = true;
+    }
+}
+
+
+void Foam::nagataContactFvPatchVectorField::anchorAtFaces()
+{
+    const septernion motion = toolTransformation();
+    const vectorField x(patch().Cf() + *this);
+    forAll(x, i)
+    {
+        position_[i] = motion.invTransformPoint(x[i]);
     }
 }
 

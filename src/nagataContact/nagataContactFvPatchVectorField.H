@@ -237,6 +237,10 @@ private:
         //- Start of a new time step: commit the friction history, log
         void beginTimeStep();
 
+        //- The friction history's anchors: the face centres where the last
+        //- evaluation left them, in the tool's frame
+        void anchorAtFaces();
+
         //- Halve the relaxation factor, not below floor, when the relaxed
         //- force (change dF, total F, this processor's parts) oscillates
         //- with growing amplitude
