@@ -189,11 +189,10 @@ check_compressed_tube_penalty()
 # The half-tube sliding (paper 5.2), issue 4: the tutorial's four variants.
 # Nagata on the 580-triangle tube: normal-force ripple at least 10x below
 # flat's on the same tube, mean normal force within 2% of Nagata on the
-# 2442-triangle tube, Ft/Fn within 2% of mu = 0.1 on both tubes.  The outer
-# iterations per increment are printed for Nagata and flat: the issue asks
-# Nagata's to be no higher; it is on 582 triangles (225.6 against 231.3) but
-# not on 2484 (222.4 against 188.7; issue 4 open), so they are reported, not
-# asserted.
+# 2442-triangle tube, Ft/Fn within 2% of mu = 0.1 on both tubes, and
+# Nagata's mean outer iterations per increment no higher than flat's on
+# either tube (the tube moves, the contactor's top is held: 128.1 against
+# 227.7 on 582 triangles, 25.7 against 125.2 on 2484).
 check_half_tube()
 {
     cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean
@@ -218,7 +217,11 @@ check_half_tube()
     i580f=$(csv_field $csv 580-flat iterations_per_increment)
     i2442n=$(csv_field $csv 2442-nagata iterations_per_increment)
     i2442f=$(csv_field $csv 2442-flat iterations_per_increment)
-    [ "$ok" = 0 ] && echo "580 ripple Nagata $rn vs flat $rf; mean Fn $fn vs $fn2 (2442); Ft/Fn $(csv_field $csv 580-nagata Ft_over_Fn), $(csv_field $csv 2442-nagata Ft_over_Fn); outer iterations per increment Nagata/flat: 580 $i580n/$i580f, 2442 $i2442n/$i2442f (not asserted)"
+    within "$i580n" 0 "$i580f" \
+        || { echo "FAIL: 580 outer iterations per increment: Nagata $i580n, more than flat's $i580f"; ok=1; }
+    within "$i2442n" 0 "$i2442f" \
+        || { echo "FAIL: 2442 outer iterations per increment: Nagata $i2442n, more than flat's $i2442f"; ok=1; }
+    [ "$ok" = 0 ] && echo "580 ripple Nagata $rn vs flat $rf; mean Fn $fn vs $fn2 (2442); Ft/Fn $(csv_field $csv 580-nagata Ft_over_Fn), $(csv_field $csv 2442-nagata Ft_over_Fn); outer iterations per increment Nagata/flat: 580 $i580n/$i580f, 2442 $i2442n/$i2442f"
     return $ok
 }
 
@@ -869,7 +872,7 @@ check_coarse_tube()
     for model in nagata flat
     do
         rm -rf $model && mkdir -p $model/constant/triSurface
-        cp -r 0 system $model/ && cp constant/*Properties $model/constant/
+        cp -r 0 system $model/ && cp constant/*Properties constant/toolMotion $model/constant/
         gmsh -2 -setnumber lc 2.5 halfTube.geo -format vtk -o $model/constant/triSurface/halfTube.vtk \
             > $model/log.gmsh 2>&1 || { echo "FAIL: gmsh"; return 1; }
         (
