@@ -679,6 +679,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         positionOld_ = pos;
         positionKnown_ = true;
     }
+    const scalarField gapPrev(gap_);
     gap_ = gap;
 
     // Normals facing away from the body make most points that read as
@@ -840,15 +841,31 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             {
                 const scalar K = twoMuLambda[i]*deltaCoeffs[i];
                 const scalar f = k[i]/(k[i] + K), ft = kt[i]/(kt[i] + K);
+                // A face held active by the hysteresis (gap >= 0) is kept
+                // where it is, not pulled onto the surface (no adhesion): a
+                // Robin condition of stiffness k anchored at its current
+                // position, under which it covers K/(K + k) of the way to
+                // where the body puts it per outer iteration.  Where that is
+                // back in contact, it creeps there (2e-4 of the way per
+                // iteration at penaltyScale 1e4: a face 5.5e-9 off the plane
+                // took 440 outer iterations to reach it; at 1e6 its creep's
+                // residual fell below the tolerance with the face still off
+                // and the normal force 0.6% low).  The step it took since the
+                // last iteration, extrapolated by (K + k)/K, estimates its
+                // free gap; when that is negative the face is closing, and
+                // is put on the surface as a penetrating face is.  Not on a
+                // step's first iteration, where the step is the load's.
+                const bool closing =
+                    gap[i] >= 0 && iterations_ > 1 && gapPrev[i] < 0.5*GREAT
+                 && gap[i] + (K + k[i])/K*(gap[i] - gapPrev[i]) < 0;
+                const scalar gapTarget =
+                    closing ? gap[i] : min(gap[i], scalar(0));
                 valueFraction()[i] =
                     stick[i]
                   ? symmTensor(f*sqr(m[i]) + ft*(symmTensor::I - sqr(m[i])))
                   : symmTensor(f*sqr(m[i]));
-                // a face held active by the hysteresis (gap >= 0) is kept
-                // where it is, not pulled onto the surface: no adhesion
                 refValue()[i] =
-                    ((m[i] & D0[i]) - min(gap[i], scalar(0)))*m[i]
-                  + stickTarget[i];
+                    ((m[i] & D0[i]) - gapTarget)*m[i] + stickTarget[i];
             }
             else
             {

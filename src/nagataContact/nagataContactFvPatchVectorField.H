@@ -42,7 +42,10 @@ Description
     Active set: a face enters contact when its gap turns negative and leaves
     only after its gap has exceeded releaseTolerance*h for releaseIterations
     outer iterations in a row (h the cell size at the face): the hysteresis
-    keeps the active set from cycling at a contact edge.
+    keeps the active set from cycling at a contact edge.  A face it holds
+    (gap >= 0) is anchored where it is (implicit scheme: refValue = D_b);
+    one whose last step, extrapolated by the anchor's damping (K + k)/K,
+    would take it through the surface is put on the surface instead.
 
     The state of the last converged time step (tangential traction and the
     body point in the tool's frame: the friction history) and the contact

@@ -728,12 +728,15 @@ check_parallel_restart()
 # the pressure by the outer-iteration tolerance; relaxationFactor 0.01
 # ends 3.2e-6 above mu), and
 # either converge each step (D residual 1e-8 before nCorrectors) or say that
-# it did not: with friction, penaltyScale 1e4 needs 613 and 130 outer
-# iterations on the sliding steps (82 on the pressing one), so with
-# nCorrectors 300 it must print the condition's warning for each step that
-# reaches it; 1e6 converges within 300 (the stick stiffness is capped by
-# tangentialPenaltyScale; before that cap both flipped between stick and
-# slip at the edge of the stick zone and never settled).  Also: the block
+# it did not.  penaltyScale 1e4 and 1e6 must converge within nCorrectors 300
+# (82, 194, 130 outer iterations, as at 10) and give the same forces to 1e-4
+# (their penetrations, 2.2e-10 and 2.2e-12 m, are 2e-5 and 2e-7 of the
+# press): a face held by the hysteresis just off the plane used to creep
+# back onto it by 2e-4 of the way per iteration at 1e4 (613 outer
+# iterations), and at 1e6 stopped short with the normal force 0.6% low.
+# The stick stiffness is capped by tangentialPenaltyScale (before that cap
+# both flipped between stick and slip at the edge of the stick zone and
+# never settled).  Also: the block
 # dragged 4 mm past the edge of a plane that ends under it (faces leave the
 # surface: fewer active faces, no failure), and the plane built with a
 # sliver (aspect 2.5e-6) right under the face centres (the two-triangle
@@ -836,12 +839,21 @@ check_extremes()
         }' > surface.fin.stl
     run fin 1e-3 0.3
     run plane 1e-3 0.3
+    local r f
+    for r in penalty1e4 penalty1e6
+    do
+        grep -q 'without D converging' $r/log.solidDisplacementFoam \
+            && { echo "FAIL: $r: a step reached nCorrectors 300"; ok=1; }
+    done
+    f=$(paste -d' ' <(force_columns penalty1e4/postProcessing/contact/0/bottom.dat) \
+        <(force_columns penalty1e6/postProcessing/contact/0/bottom.dat) | max_rel_diff)
+    echo "penaltyScale 1e4 and 1e6: forces differ by $f relative"
+    within "$f" 0 1e-4 || { echo "FAIL: penaltyScale 1e4 and 1e6 forces differ by $f (limit 1e-4)"; ok=1; }
     local act0 act1
     act0=$(awk '!/^#/ { print $13; exit }' slideOff/postProcessing/contact/0/bottom.dat)
     act1=$(awk '!/^#/ { a = $13 } END { print a }' slideOff/postProcessing/contact/0/bottom.dat)
     echo "slideOff: active faces $act0 -> $act1 as the block leaves the plane"
     [ "$act1" -lt "$act0" ] || { echo "FAIL: slideOff: the block did not leave the plane"; ok=1; }
-    local f
     f=$(paste -d' ' <(force_columns plane/postProcessing/contact/0/bottom.dat) \
         <(force_columns sliver/postProcessing/contact/0/bottom.dat) | max_rel_diff)
     echo "sliver plane: forces differ from the two-triangle plane by $f relative"
