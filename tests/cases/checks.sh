@@ -192,7 +192,7 @@ check_compressed_tube_penalty()
 # 2442-triangle tube, Ft/Fn within 2% of mu = 0.1 on both tubes, and
 # Nagata's mean outer iterations per increment no higher than flat's on
 # either tube (the tube moves, the contactor's top is held: 128.1 against
-# 227.7 on 582 triangles, 25.7 against 125.2 on 2484).
+# 226.8 on 582 triangles, 25.7 against 125.1 on 2484).
 check_half_tube()
 {
     cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean
