@@ -13,5 +13,6 @@ int main(void)
     failed += run_project_tests();
     failed += run_hardcase_tests();
     failed += run_contact_tests();
+    failed += run_body_tests();
     return failed;
 }

@@ -37,6 +37,7 @@ int run_convergence_tests(void);
 int run_project_tests(void);
 int run_hardcase_tests(void);
 int run_contact_tests(void);
+int run_body_tests(void);
 
 /* Figures a test measured, printed as "# name: value" lines (TAP comments),
  * so tests/Alltest and a reader see them. */

@@ -6,6 +6,7 @@
  *   patch.h    Nagata edge coefficients, patch evaluation, boxes
  *   project.h  candidate search and closest-point projection
  *   contact.h  penalty normal contact and Coulomb friction at a point
+ *   body.h     the deformable body's boundary smoothed: true face centres
  */
 #ifndef NAGATA_NAGATA_H
 #define NAGATA_NAGATA_H
@@ -15,5 +16,6 @@
 #include "nagata/patch.h"
 #include "nagata/project.h"
 #include "nagata/contact.h"
+#include "nagata/body.h"
 
 #endif

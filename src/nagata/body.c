@@ -1,0 +1,404 @@
+/*
+ * body.c - the deformable body's polygonal boundary smoothed like the tool:
+ * point normals, open-boundary correction, face-centre offsets (body.h).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+#include "nagata/body.h"
+
+static ng_status check_body(const ng_body_faces *b)
+{
+    if (!b || (b->n_points && !b->points) || !b->face_start
+        || (b->n_faces && !b->face_points))
+    {
+        return NG_ERR_INVALID;
+    }
+    for (size_t i = 0; i < 3*b->n_points; ++i)
+    {
+        if (!isfinite(b->points[i]))
+        {
+            return NG_ERR_NONFINITE;
+        }
+    }
+    for (size_t f = 0; f < b->n_faces; ++f)
+    {
+        ng_index s = b->face_start[f], e = b->face_start[f + 1];
+        if (e - s < 3)
+        {
+            return NG_ERR_INVALID;
+        }
+        for (ng_index k = s; k < e; ++k)
+        {
+            if (b->face_points[k] < 0 || (size_t)b->face_points[k] >= b->n_points)
+            {
+                return NG_ERR_INDEX;
+            }
+        }
+    }
+    return NG_OK;
+}
+
+static const double *corner_point(const ng_body_faces *b, ng_index s, ng_index n,
+                                  ng_index k)
+{
+    return b->points + 3*(size_t)b->face_points[s + (k + n)%n];
+}
+
+/* Unit normal of face f by Newell's sum (any polygon, planar or not). */
+static void face_normal(const ng_body_faces *b, size_t f, double n[3])
+{
+    ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+    n[0] = n[1] = n[2] = 0;
+    for (ng_index k = 0; k < m; ++k)
+    {
+        const double *p = corner_point(b, s, m, k), *q = corner_point(b, s, m, k + 1);
+        double c[3];
+        ng_cross(p, q, c);
+        n[0] += c[0];
+        n[1] += c[1];
+        n[2] += c[2];
+    }
+    ng_normalise(n);
+}
+
+/*
+ * Max's weights (Max 1999): the corner's cross product e1 x e2 over
+ * |e1|^2 |e2|^2, e1 and e2 its two edges, i.e. the face normal weighted by
+ * sin(angle)/(|e1| |e2|).  Exact for points on a sphere (Max) and so on a
+ * circular arc however the faces along it vary in size: the chords of an
+ * arc turn by angles proportional to their lengths, which 1/|e| weights
+ * balance.  Angle weights are exact only where the faces at a point are
+ * alike; on a body meshed irregularly along an arc they are first order.
+ */
+ng_status ng_body_normal_sums(const ng_body_faces *b, double *sums)
+{
+    ng_status st = check_body(b);
+    if (st != NG_OK || !sums)
+    {
+        return st != NG_OK ? st : NG_ERR_INVALID;
+    }
+    memset(sums, 0, 3*b->n_points*sizeof *sums);
+    for (size_t f = 0; f < b->n_faces; ++f)
+    {
+        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            const double *p = corner_point(b, s, m, k);
+            double e1[3], e2[3], c[3];
+            ng_sub(corner_point(b, s, m, k + 1), p, e1);
+            ng_sub(corner_point(b, s, m, k - 1), p, e2);
+            ng_cross(e1, e2, c);
+            double l2 = ng_dot(e1, e1)*ng_dot(e2, e2);
+            if (l2 > 0)
+            {
+                double *sum = sums + 3*(size_t)b->face_points[s + k];
+                ng_axpy(sum, 1/l2, c, sum);
+            }
+        }
+    }
+    return NG_OK;
+}
+
+static int compare_edges(const void *a, const void *b)
+{
+    const ng_index *x = a, *y = b;
+    return x[0] != y[0] ? (x[0] > y[0]) - (x[0] < y[0]) : (x[1] > y[1]) - (x[1] < y[1]);
+}
+
+ng_status ng_body_open_points(const ng_body_faces *b, unsigned char *open)
+{
+    ng_status st = check_body(b);
+    if (st != NG_OK || !open)
+    {
+        return st != NG_OK ? st : NG_ERR_INVALID;
+    }
+    size_t n_edges = (size_t)b->face_start[b->n_faces] - (size_t)b->face_start[0];
+    ng_index *edges = malloc(2*(n_edges ? n_edges : 1)*sizeof *edges);
+    if (!edges)
+    {
+        return NG_ERR_NOMEM;
+    }
+    size_t e = 0;
+    for (size_t f = 0; f < b->n_faces; ++f)
+    {
+        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            ng_index p = b->face_points[s + k], q = b->face_points[s + (k + 1)%m];
+            edges[2*e] = p < q ? p : q;
+            edges[2*e + 1] = p < q ? q : p;
+            ++e;
+        }
+    }
+    qsort(edges, n_edges, 2*sizeof *edges, compare_edges);
+    memset(open, 0, b->n_points);
+    for (size_t i = 0; i < n_edges;)
+    {
+        size_t j = i + 1;
+        while (j < n_edges && !compare_edges(edges + 2*i, edges + 2*j))
+        {
+            ++j;
+        }
+        if (j - i == 1)
+        {
+            open[edges[2*i]] = open[edges[2*i + 1]] = 1;
+        }
+        i = j;
+    }
+    free(edges);
+    return NG_OK;
+}
+
+/* Tangent-plane basis of unit n. */
+static void tangent_basis(const double n[3], double t1[3], double t2[3])
+{
+    double a[3] = {1, 0, 0};
+    if (fabs(n[0]) > 0.6)
+    {
+        a[0] = 0;
+        a[1] = 1;
+    }
+    ng_cross(n, a, t1);
+    ng_normalise(t1);
+    ng_cross(n, t1, t2);
+}
+
+/* Add the arc condition of edge v->w to v's normal equations. */
+static void add_arc_condition(const double *xv, const double *xw,
+                              const double *nv, const double *nw, double eq[5])
+{
+    double d[3], t1[3], t2[3], sum[3];
+    ng_sub(xw, xv, d);
+    if (!(ng_normalise(d) > 0))
+    {
+        return;
+    }
+    tangent_basis(nv, t1, t2);
+    ng_axpy(nv, 1, nw, sum);
+    double a0 = ng_dot(t1, d), a1 = ng_dot(t2, d), r = -ng_dot(sum, d);
+    eq[0] += a0*a0;
+    eq[1] += a0*a1;
+    eq[2] += a1*a1;
+    eq[3] += a0*r;
+    eq[4] += a1*r;
+}
+
+/* Point-to-neighbour lists (CSR) over the face edges: each face adds, at
+ * each corner, the two corners next to it (an interior edge twice). */
+static ng_status neighbour_lists(const ng_body_faces *b, size_t **start_out,
+                                 ng_index **list_out)
+{
+    size_t n = b->n_points;
+    size_t *start = calloc(n + 1, sizeof *start);
+    size_t total = 2*((size_t)b->face_start[b->n_faces] - (size_t)b->face_start[0]);
+    ng_index *list = malloc((total ? total : 1)*sizeof *list);
+    if (!start || !list)
+    {
+        free(start);
+        free(list);
+        return NG_ERR_NOMEM;
+    }
+    for (size_t k = (size_t)b->face_start[0]; k < (size_t)b->face_start[b->n_faces]; ++k)
+    {
+        start[b->face_points[k] + 1] += 2;
+    }
+    for (size_t v = 0; v < n; ++v)
+    {
+        start[v + 1] += start[v];
+    }
+    size_t *fill = malloc((n ? n : 1)*sizeof *fill);
+    if (!fill)
+    {
+        free(start);
+        free(list);
+        return NG_ERR_NOMEM;
+    }
+    memcpy(fill, start, n*sizeof *fill);
+    for (size_t f = 0; f < b->n_faces; ++f)
+    {
+        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            size_t v = (size_t)b->face_points[s + k];
+            list[fill[v]++] = b->face_points[s + (k + 1)%m];
+            list[fill[v]++] = b->face_points[s + (k + m - 1)%m];
+        }
+    }
+    free(fill);
+    *start_out = start;
+    *list_out = list;
+    return NG_OK;
+}
+
+/* Whether point w has neighbours on both sides along the unit direction u
+ * (each within acos(0.8) = 37 degrees of +-u): then its summed normal is
+ * balanced along u and may anchor an arc condition along u. */
+static int balanced_along(const ng_body_faces *b, const size_t *start,
+                          const ng_index *list, size_t w, const double u[3])
+{
+    double lo = 0, hi = 0;
+    for (size_t i = start[w]; i < start[w + 1]; ++i)
+    {
+        double d[3];
+        ng_sub(b->points + 3*(size_t)list[i], b->points + 3*w, d);
+        double len = ng_norm(d), c = len > 0 ? ng_dot(d, u)/len : 0;
+        lo = fmin(lo, c);
+        hi = fmax(hi, c);
+    }
+    return lo < -0.8 && hi > 0.8;
+}
+
+ng_status ng_body_open_equations(const ng_body_faces *b, const double *normals,
+                                 const unsigned char *open, double *eq)
+{
+    size_t *start;
+    ng_index *list;
+    ng_status st = neighbour_lists(b, &start, &list);
+    if (st != NG_OK)
+    {
+        return st;
+    }
+    for (size_t v = 0; v < b->n_points; ++v)
+    {
+        if (!open[v])
+        {
+            continue;
+        }
+        for (size_t i = start[v]; i < start[v + 1]; ++i)
+        {
+            size_t w = (size_t)list[i];
+            double d[3];
+            ng_sub(b->points + 3*w, b->points + 3*v, d);
+            if (ng_normalise(d) > 0 && balanced_along(b, start, list, w, d))
+            {
+                add_arc_condition(b->points + 3*v, b->points + 3*w,
+                                  normals + 3*v, normals + 3*w, eq + 5*v);
+            }
+        }
+    }
+    free(start);
+    free(list);
+    return NG_OK;
+}
+
+void ng_body_open_tilt(size_t n_points, const double *equations,
+                       const unsigned char *open, double *normals)
+{
+    for (size_t v = 0; v < n_points; ++v)
+    {
+        if (!open[v])
+        {
+            continue;
+        }
+        const double *e = equations + 5*v;
+        /* a tiny ridge keeps a one-direction system (a strip one face wide)
+         * from being singular: the unseen direction is left untilted */
+        double eps = 1e-9*(e[0] + e[2]) + 1e-300;
+        double m00 = e[0] + eps, m11 = e[2] + eps, det = m00*m11 - e[1]*e[1];
+        if (!(det > 0))
+        {
+            continue;
+        }
+        double x0 = (m11*e[3] - e[1]*e[4])/det, x1 = (m00*e[4] - e[1]*e[3])/det;
+        if (!(x0*x0 + x1*x1 < 0.5))
+        {
+            continue;
+        }
+        double *n = normals + 3*v, t1[3], t2[3];
+        tangent_basis(n, t1, t2);
+        for (int c = 0; c < 3; ++c)
+        {
+            n[c] += x0*t1[c] + x1*t2[c];
+        }
+        ng_normalise(n);
+    }
+}
+
+ng_status ng_body_surface_offsets(const ng_body_faces *b, const double *normals,
+                                  double feature_angle,
+                                  const ng_surface_config *config,
+                                  double *offsets)
+{
+    ng_status st = check_body(b);
+    if (st != NG_OK || !normals || !offsets || !(feature_angle >= 0))
+    {
+        return st != NG_OK ? st : NG_ERR_INVALID;
+    }
+    double crease_cos = cos(0.5*feature_angle*NG_PI/180);
+    for (size_t f = 0; f < b->n_faces; ++f)
+    {
+        double nf[3], *off = offsets + 3*f;
+        face_normal(b, f, nf);
+        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+        off[0] = off[1] = off[2] = 0;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            ng_index p = b->face_points[s + k], q = b->face_points[s + (k + 1)%m];
+            const double *np = normals + 3*(size_t)p, *nq = normals + 3*(size_t)q;
+            double c[3];
+            ng_edge_coeff(b->points + 3*(size_t)p, b->points + 3*(size_t)q,
+                          ng_dot(np, nf) < crease_cos ? nf : np,
+                          ng_dot(nq, nf) < crease_cos ? nf : nq, config, c);
+            ng_axpy(off, 1, c, off);
+        }
+        double sn = sin(NG_PI/m);
+        ng_scale(off, -1/(4*m*sn*sn));
+    }
+    return NG_OK;
+}
+
+ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
+                          const ng_surface_config *config, double *normals,
+                          double *offsets)
+{
+    ng_status st = check_body(b);
+    if (st != NG_OK || !offsets)
+    {
+        return st != NG_OK ? st : NG_ERR_INVALID;
+    }
+    size_t n = b->n_points;
+    double *own = normals ? normals : malloc(3*(n ? n : 1)*sizeof *own);
+    double *eq = malloc(5*(n ? n : 1)*sizeof *eq);
+    unsigned char *open = malloc(n ? n : 1);
+    if (!own || !eq || !open)
+    {
+        st = NG_ERR_NOMEM;
+    }
+    if (st == NG_OK)
+    {
+        st = ng_body_normal_sums(b, own);
+    }
+    for (size_t v = 0; st == NG_OK && v < n; ++v)
+    {
+        if (!(ng_normalise(own + 3*v) > 0))
+        {
+            st = NG_ERR_DEGENERATE;
+        }
+    }
+    if (st == NG_OK)
+    {
+        st = ng_body_open_points(b, open);
+    }
+    for (int sweep = 0; st == NG_OK && sweep < NG_BODY_OPEN_SWEEPS; ++sweep)
+    {
+        memset(eq, 0, 5*n*sizeof *eq);
+        st = ng_body_open_equations(b, own, open, eq);
+        if (st == NG_OK)
+        {
+            ng_body_open_tilt(n, eq, open, own);
+        }
+    }
+    if (st == NG_OK)
+    {
+        st = ng_body_surface_offsets(b, own, feature_angle, config, offsets);
+    }
+    if (own != normals)
+    {
+        free(own);
+    }
+    free(eq);
+    free(open);
+    return st;
+}

@@ -1,0 +1,115 @@
+/*
+ * nagata/body.h - the deformable body's side of the gap: where its polygonal
+ * boundary really is.
+ *
+ * A finite-volume boundary face is flat, so on a curved body its centre lies
+ * inside the body's true surface by the chord's sagitta (0.0069 on the
+ * paper's 5.2 contactor, whose overlap is 0.01).  These routines smooth the
+ * body's boundary the way the tool is smoothed: point normals from the
+ * faces, one Nagata edge curve per face edge, and the offset from each
+ * face's corner mean to the centre of the Nagata patch over the face.
+ *
+ * The faces are polygons with any number of corners (2D: the quads across
+ * the empty direction; 3D: quads, triangles, polyhedral faces), ordered so
+ * that the right-hand rule gives the outward normal (OpenFOAM's boundary
+ * faces are).  The work is split in stages so that a caller running in
+ * parallel can sum the per-point values over processors between them:
+ *
+ *   ng_body_normal_sums      per point, Max-weighted face normals     (sum)
+ *   ng_body_open_points      which points lie on an open edge         (serial)
+ *   ng_body_open_equations   open-boundary tilt equations, per point  (sum)
+ *   ng_body_open_tilt        solve them: corrected open-point normals
+ *   ng_body_surface_offsets  per face, the offset to its patch centre
+ *
+ * ng_body_offsets runs them all for one processor's faces (serial).
+ */
+#ifndef NAGATA_BODY_H
+#define NAGATA_BODY_H
+
+#include <stddef.h>
+
+#include "nagata/status.h"
+#include "nagata/surface.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The body's boundary faces; arrays are the caller's (read only). */
+typedef struct ng_body_faces
+{
+    size_t n_points;
+    const double *points;        /* 3 per point */
+    size_t n_faces;
+    const ng_index *face_start;  /* n_faces + 1 offsets into face_points */
+    const ng_index *face_points; /* the corners of face f are
+                                    face_points[face_start[f] .. face_start[f+1]) */
+} ng_body_faces;
+
+/* Number of sweeps of the open-boundary correction (Jacobi: each reads the
+ * normals of the sweep before). */
+#define NG_BODY_OPEN_SWEEPS 3
+
+/* Sum, into sums (3 per point, zeroed first), each face's normal with
+ * Max's weight at the point, sin(angle)/(|e1| |e2|) (exact on spheres and
+ * arcs however the faces vary in size).  NG_ERR_NONFINITE for a
+ * non-finite point, NG_ERR_INDEX for a corner out of range, NG_ERR_INVALID
+ * for a face of fewer than 3 corners. */
+ng_status ng_body_normal_sums(const ng_body_faces *body, double *sums);
+
+/* open[p] = 1 where point p lies on an edge of exactly one face (the body
+ * boundary's open edge, where the normal sums are one-sided), else 0.  For
+ * one processor's faces; in parallel an edge is open only if no processor
+ * has a second face on it, which the caller decides. */
+ng_status ng_body_open_points(const ng_body_faces *body, unsigned char *open);
+
+/*
+ * The open-boundary correction.  An open point's summed normal sees the
+ * faces on one side only: first-order wrong (half a face's turn on a curved
+ * body).  On a smooth surface each edge v->w is a circular arc to first
+ * order, so (n_v + n_w).d = 0 with d the unit edge direction.  The open
+ * point's normal n0 is tilted, n = n0 + x0 t1 + x1 t2 (t1, t2 a tangent
+ * basis of n0), to satisfy this in least squares over its face edges, each
+ * edge counting once per face and only where w has neighbours on both sides
+ * along d (its own normal is balanced along d, not one-sided): adds
+ * m00 m01 m11 r0 r1 of the normal equations into equations (5 per point;
+ * zero them before the first face).  normals: unit, 3 per point.
+ */
+ng_status ng_body_open_equations(const ng_body_faces *body,
+                                 const double *normals,
+                                 const unsigned char *open, double *equations);
+
+/* Solve the summed equations and tilt the open points' normals (a tilt
+ * beyond about 35 degrees is no tilt: the normal is kept). */
+void ng_body_open_tilt(size_t n_points, const double *equations,
+                       const unsigned char *open, double *normals);
+
+/*
+ * Offset of each face's true (smoothed) centre from the mean of its corners,
+ * into offsets (3 per face).  At each corner the normal is the point's
+ * (unit, from the stages above), or the face's own where the two differ by
+ * more than half the feature angle (a crease of the body keeps its faces
+ * flat up to it).  Each edge gets its Nagata coefficient c (ng_edge_coeff,
+ * guarded as on the tool, config NULL meaning the defaults), the edge curve
+ * passing mid - c/4 at its middle, and the face's centre is
+ *   mean of corners - w_n sum of c,   w_n = 1/(4 n sin^2(pi/n))
+ * for n corners: 1/9 is the Nagata triangle at its centroid, 1/8 the Nagata
+ * quadrilateral (Nagata 2005) at (1/2, 1/2), and in general the weight that
+ * is exact for a regular n-gon on a sphere (to second order in its size).
+ */
+ng_status ng_body_surface_offsets(const ng_body_faces *body,
+                                  const double *normals, double feature_angle,
+                                  const ng_surface_config *config,
+                                  double *offsets);
+
+/* All stages for one processor's faces: normals (3 per point, may be NULL)
+ * and offsets (3 per face). */
+ng_status ng_body_offsets(const ng_body_faces *body, double feature_angle,
+                          const ng_surface_config *config, double *normals,
+                          double *offsets);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
