@@ -78,8 +78,11 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
     // (5e-3 on the tutorial's tube): start at 0.01, halved when it oscillates
     relaxationFactor_ =
         rs::readScalar(dict, "relaxationFactor", implicit_ ? 0.5 : 0.01, 0, 1, true);
-    atPoints_ =
-        rs::readChoice(dict, "evaluateAt", wordList({"faces", "points"}), 0) == 1;
+    evaluateAt_ = evaluation
+    (
+        rs::readChoice(dict, "evaluateAt", wordList({"faces", "points", "surface"}), 2)
+    );
+    featureAngle_ = rs::readScalar(dict, "featureAngle", 60, 0, 180);
     searchRadius_ = dict.found("searchRadius")
       ? rs::readScalar(dict, "searchRadius", 1, 0, great, true)
       : -1;
@@ -127,21 +130,9 @@ void Foam::nagataContactFvPatchVectorField::project
     const ng_surface* surf = surface().surface();
     const septernion motion = toolTransformation();
 
-    // Evaluation points: deformed face centres, or deformed patch points
-    pointField x;
-    if (atPoints_)
-    {
-        const volVectorField& D =
-            db().lookupObject<volVectorField>(internalField().name());
-        tmp<pointVectorField> tpointD =
-            volPointInterpolation::New(D.mesh()).interpolate(D);
-        x = patch().patch().localPoints()
-          + tpointD().boundaryField()[patch().index()].patchInternalField();
-    }
-    else
-    {
-        x = patch().Cf() + *this;
-    }
+    // Evaluation points: deformed patch points, or the body's face points
+    const bool atPoints = evaluateAt_ == evaluation::points;
+    const pointField x(atPoints ? deformedPatchPoints() : bodyFacePoints(true));
 
     if (warmPatch_.size() != x.size())
     {
@@ -185,7 +176,7 @@ void Foam::nagataContactFvPatchVectorField::project
         );
     }
 
-    if (!atPoints_)
+    if (!atPoints)
     {
         gap = g;
         normal = m;
@@ -212,6 +203,46 @@ void Foam::nagataContactFvPatchVectorField::project
         normal[facei] = msum/max(mag(msum), VSMALL);
         position[facei] = motion.invTransformPoint(deformedCf[facei]);
     }
+}
+
+
+Foam::tmp<Foam::pointField>
+Foam::nagataContactFvPatchVectorField::deformedPatchPoints() const
+{
+    const volVectorField& D =
+        db().lookupObject<volVectorField>(internalField().name());
+    tmp<pointVectorField> tpointD =
+        volPointInterpolation::New(D.mesh()).interpolate(D);
+    return
+        patch().patch().localPoints()
+      + tpointD().boundaryField()[patch().index()].patchInternalField();
+}
+
+
+Foam::tmp<Foam::pointField>
+Foam::nagataContactFvPatchVectorField::bodyFacePoints(const bool update)
+{
+    tmp<pointField> tx(new pointField(patch().Cf() + *this));
+    if (evaluateAt_ != evaluation::surface)
+    {
+        return tx;
+    }
+    // Once per time step, from the state the step starts from: offsets
+    // that follow the outer iterations feed the body's shape back into its
+    // own gap, and a block dragged with friction then never converged
+    // (frictionSliding: every step used all 20000 outer iterations)
+    const label timeIndex = db().time().timeIndex();
+    if ((update && offsetTimeIndex_ != timeIndex) || surfaceOffset_.size() != size())
+    {
+        offsetTimeIndex_ = timeIndex;
+        if (!body_)
+        {
+            body_.reset(new nagataBodySurface(patch()));
+        }
+        surfaceOffset_ = body_->offsets(deformedPatchPoints(), featureAngle_);
+    }
+    tx.ref() += surfaceOffset_;
+    return tx;
 }
 
 
@@ -301,7 +332,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     frictionCoeff_(0),
     implicit_(true),
     relaxationFactor_(0.5),
-    atPoints_(false),
+    evaluateAt_(evaluation::surface),
+    featureAngle_(60),
     searchRadius_(-1),
     releaseTolerance_(1e-3),
     releaseIterations_(10),
@@ -315,6 +347,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(p.size(), 0),
     gap_(p.size(), GREAT),
     openCount_(p.size(), 0),
+    offsetTimeIndex_(-1),
     forceChange_(0),
     omega_(0.5),
     timeIndex_(-1),
@@ -402,7 +435,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     frictionCoeff_(ptf.frictionCoeff_),
     implicit_(ptf.implicit_),
     relaxationFactor_(ptf.relaxationFactor_),
-    atPoints_(ptf.atPoints_),
+    evaluateAt_(ptf.evaluateAt_),
+    featureAngle_(ptf.featureAngle_),
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
@@ -417,6 +451,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_, mapper),
     gap_(ptf.gap_, mapper),
     openCount_(p.size(), 0),
+    offsetTimeIndex_(-1),
     forceChange_(0),
     omega_(ptf.omega_),
     timeIndex_(ptf.timeIndex_),
@@ -440,7 +475,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     frictionCoeff_(ptf.frictionCoeff_),
     implicit_(ptf.implicit_),
     relaxationFactor_(ptf.relaxationFactor_),
-    atPoints_(ptf.atPoints_),
+    evaluateAt_(ptf.evaluateAt_),
+    featureAngle_(ptf.featureAngle_),
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
@@ -455,6 +491,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
+    offsetTimeIndex_(-1),
     forceChange_(ptf.forceChange_),
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
@@ -481,7 +518,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     frictionCoeff_(ptf.frictionCoeff_),
     implicit_(ptf.implicit_),
     relaxationFactor_(ptf.relaxationFactor_),
-    atPoints_(ptf.atPoints_),
+    evaluateAt_(ptf.evaluateAt_),
+    featureAngle_(ptf.featureAngle_),
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
@@ -496,6 +534,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
+    offsetTimeIndex_(-1),
     forceChange_(ptf.forceChange_),
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
@@ -513,6 +552,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
 void Foam::nagataContactFvPatchVectorField::autoMap(const fvPatchFieldMapper& m)
 {
     directionMixedFvPatchVectorField::autoMap(m);
+    body_.clear();              // the patch's topology changed: set up anew
+    surfaceOffset_.clear();
     traction_.autoMap(m);
     tractionT_.autoMap(m);
     position_.autoMap(m);
@@ -534,6 +575,8 @@ void Foam::nagataContactFvPatchVectorField::rmap
 )
 {
     directionMixedFvPatchVectorField::rmap(ptf, addr);
+    body_.clear();
+    surfaceOffset_.clear();
     const nagataContactFvPatchVectorField& t =
         refCast<const nagataContactFvPatchVectorField>(ptf);
     traction_.rmap(t.traction_, addr);
@@ -978,7 +1021,7 @@ void Foam::nagataContactFvPatchVectorField::evaluate
 void Foam::nagataContactFvPatchVectorField::anchorAtFaces()
 {
     const septernion motion = toolTransformation();
-    const vectorField x(patch().Cf() + *this);
+    const pointField x(bodyFacePoints(false));
     forAll(x, i)
     {
         position_[i] = motion.invTransformPoint(x[i]);

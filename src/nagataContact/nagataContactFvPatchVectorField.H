@@ -82,7 +82,7 @@ Usage
         tangentialPenaltyScale | stick stiffness kt = min(k, this (2mu+lambda)/h), > 0 | no | 10
         contactScheme    | implicit or explicit                     | no       | implicit
         relaxationFactor | under-relaxation, (0,1], halved while the relaxed force oscillates: implicit: sliding friction traction; explicit: the traction's rf above | no | implicit 0.5, explicit 0.01
-        evaluateAt       | faces or points (the paper)              | no       | faces
+        evaluateAt       | surface (the face centres moved onto the body's smoothed boundary), faces or points (the paper) | no | surface
         surfaceMotion    | solidBodyMotionFunction dictionary       | no       | none
         searchRadius     | points farther from the tool are open    | no       | 5 face sizes
         releaseTolerance | gap/h above which an active face may open | no      | 1e-3
@@ -117,6 +117,7 @@ SourceFiles
 #include "directionMixedFvPatchFields.H"
 #include "solidBodyMotionFunction.H"
 #include "nagataRigidSurface.H"
+#include "nagataBodySurface.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -165,7 +166,10 @@ private:
         scalar frictionCoeff_;
         bool implicit_;
         scalar relaxationFactor_;
-        bool atPoints_;
+        //- Where the gap is measured on the body
+        enum class evaluation { faces, points, surface };
+        evaluation evaluateAt_;
+        scalar featureAngle_;
         scalar searchRadius_;           // < 0: automatic
         scalar releaseTolerance_;
         label releaseIterations_;
@@ -199,6 +203,13 @@ private:
 
         scalarField gap_;
         labelList openCount_;
+
+        //- evaluateAt surface: the body's smoothed boundary (set up on
+        //- first use) and the offsets from the deformed face centres to it,
+        //- computed at the first projection of time step offsetTimeIndex_
+        autoPtr<nagataBodySurface> body_;
+        vectorField surfaceOffset_;
+        label offsetTimeIndex_;
 
         //- The relaxed force's last change (explicit scheme: normal force;
         //- implicit: sliding friction) and the relaxation factor
@@ -243,6 +254,15 @@ private:
         //- The friction history's anchors: the face centres where the last
         //- evaluation left them, in the tool's frame
         void anchorAtFaces();
+
+        //- Deformed patch points: local points plus D interpolated to them
+        tmp<pointField> deformedPatchPoints() const;
+
+        //- The body's points whose gaps the faces take: the deformed face
+        //- centres, with evaluateAt surface moved onto the body's smoothed
+        //- boundary (offsets recomputed when update is set and the time
+        //- step is new)
+        tmp<pointField> bodyFacePoints(const bool update);
 
         //- Halve the relaxation factor, not below floor, when the relaxed
         //- force (change dF, total F, this processor's parts) oscillates

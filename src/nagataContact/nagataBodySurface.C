@@ -1,0 +1,162 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+\*---------------------------------------------------------------------------*/
+
+#include "nagataBodySurface.H"
+#include "fvMesh.H"
+#include "syncTools.H"
+
+extern "C"
+{
+#include "nagata/body.h"
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::nagataBodySurface::nagataBodySurface(const fvPatch& patch)
+:
+    patch_(patch)
+{
+    const polyPatch& pp = patch.patch();
+    const faceList& faces = pp.localFaces();
+    faceStart_.setSize(faces.size() + 1);
+    label n = 0;
+    forAll(faces, facei)
+    {
+        faceStart_[facei] = n;
+        n += faces[facei].size();
+    }
+    faceStart_[faces.size()] = n;
+    facePoints_.setSize(n);
+    n = 0;
+    for (const face& f : faces)
+    {
+        for (const label p : f)
+        {
+            facePoints_[n++] = p;
+        }
+    }
+
+    // An edge is open when it has one patch face over all processors
+    const polyMesh& mesh = patch.boundaryMesh().mesh();
+    const labelList& meshEdges = pp.meshEdges();
+    labelList edgeFaces(mesh.nEdges(), 0);
+    forAll(meshEdges, edgei)
+    {
+        edgeFaces[meshEdges[edgei]] = pp.edgeFaces()[edgei].size();
+    }
+    syncTools::syncEdgeList(mesh, edgeFaces, plusEqOp<label>(), label(0));
+    open_.setSize(pp.nPoints(), 0);
+    forAll(meshEdges, edgei)
+    {
+        if (edgeFaces[meshEdges[edgei]] == 1)
+        {
+            const edge& e = pp.edges()[edgei];
+            open_[e.first()] = open_[e.second()] = 1;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::offsets
+(
+    const pointField& deformedPoints,
+    const scalar featureAngle
+) const
+{
+    const polyMesh& mesh = patch_.boundaryMesh().mesh();
+    const labelList& meshPoints = patch_.patch().meshPoints();
+    const ng_body_faces body =
+    {
+        size_t(deformedPoints.size()),
+        deformedPoints.cdata()->cdata(),
+        size_t(patch_.size()),
+        faceStart_.cdata(),
+        facePoints_.cdata()
+    };
+    static_assert(sizeof(vector) == 3*sizeof(double), "vector layout");
+
+    auto check = [&](const ng_status st)
+    {
+        if (st != NG_OK)
+        {
+            FatalErrorInFunction
+                << "patch " << patch_.name() << ": the body's deformed boundary: "
+                << ng_strerror(st) << exit(FatalError);
+        }
+    };
+
+    vectorField normals(deformedPoints.size());
+    check(ng_body_normal_sums(&body, normals.data()->data()));
+    syncTools::syncPointList(mesh, meshPoints, normals, plusEqOp<vector>(), vector::zero);
+    normals /= max(mag(normals), VSMALL);
+
+    // The open points' arc correction, its equations (m00 m01 m11 | r0 r1)
+    // summed over processors
+    List<scalar> equations(5*normals.size());
+    vectorField m(normals.size()), r(normals.size());
+    for (int sweep = 0; sweep < NG_BODY_OPEN_SWEEPS; ++sweep)
+    {
+        equations = 0;
+        check
+        (
+            ng_body_open_equations
+            (
+                &body, normals.cdata()->cdata(), open_.cdata(), equations.data()
+            )
+        );
+        forAll(m, i)
+        {
+            m[i] = vector(equations[5*i], equations[5*i + 1], equations[5*i + 2]);
+            r[i] = vector(equations[5*i + 3], equations[5*i + 4], 0);
+        }
+        syncTools::syncPointList(mesh, meshPoints, m, plusEqOp<vector>(), vector::zero);
+        syncTools::syncPointList(mesh, meshPoints, r, plusEqOp<vector>(), vector::zero);
+        forAll(m, i)
+        {
+            for (direction c = 0; c < 3; ++c)
+            {
+                equations[5*i + c] = m[i][c];
+            }
+            equations[5*i + 3] = r[i].x();
+            equations[5*i + 4] = r[i].y();
+        }
+        ng_body_open_tilt
+        (
+            size_t(normals.size()), equations.cdata(), open_.cdata(),
+            normals.data()->data()
+        );
+    }
+
+    tmp<vectorField> toffsets(new vectorField(patch_.size()));
+    check
+    (
+        ng_body_surface_offsets
+        (
+            &body, normals.cdata()->cdata(), featureAngle, nullptr,
+            toffsets.ref().data()->data()
+        )
+    );
+
+    // The core offsets from the corner mean; OpenFOAM's face centre is the
+    // area-weighted centroid, which differs from it on faces that are not
+    // parallelograms
+    const faceList& faces = patch_.patch().localFaces();
+    vectorField& off = toffsets.ref();
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        vector mean(Zero);
+        for (const label p : f)
+        {
+            mean += deformedPoints[p];
+        }
+        off[facei] += mean/f.size() - f.centre(deformedPoints);
+    }
+    return toffsets;
+}
+
+
+// ************************************************************************* //

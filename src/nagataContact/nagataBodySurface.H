@@ -1,0 +1,76 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+-------------------------------------------------------------------------------
+Class
+    Foam::nagataBodySurface
+
+Description
+    Where the body's boundary really is: the offsets from a patch's deformed
+    face centres to the centres of Nagata patches over its deformed faces
+    (the nagata core's body.h), so that the gap is measured on the body's
+    smoothed surface, not at face centres inside it by the chord's sagitta.
+
+    Point normals are Max-weighted sums of the face normals, summed over
+    processors; points on the patch's open edges (edges of one face, over
+    all processors) get the arc correction of the core, their equations
+    summed over processors too.  A corner whose point normal is more than
+    half the feature angle off its face's keeps the face's own normal (a
+    crease of the body stays sharp).
+
+    The patch's topology (corner lists, open points) is set up once; the
+    offsets are recomputed for each deformed state.
+
+SourceFiles
+    nagataBodySurface.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef nagataBodySurface_H
+#define nagataBodySurface_H
+
+#include "fvPatch.H"
+#include "vectorField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class nagataBodySurface
+{
+    // Private Data
+
+        const fvPatch& patch_;
+
+        //- Corner lists of the patch's local faces (the core's layout)
+        List<int32_t> faceStart_;
+        List<int32_t> facePoints_;
+
+        //- Points on an open edge of the patch (over all processors)
+        List<unsigned char> open_;
+
+
+public:
+
+    // Constructors
+
+        explicit nagataBodySurface(const fvPatch& patch);
+
+
+    // Member Functions
+
+        //- Offsets of the true face centres from the face centres of the
+        //- patch whose local points are at deformedPoints; featureAngle in
+        //- degrees.  Fatal error naming the patch on a non-finite point.
+        tmp<vectorField> offsets
+        (
+            const pointField& deformedPoints,
+            const scalar featureAngle
+        ) const;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
