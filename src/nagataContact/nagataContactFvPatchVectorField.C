@@ -132,7 +132,7 @@ void Foam::nagataContactFvPatchVectorField::project
 
     // Evaluation points: deformed patch points, or the body's face points
     const bool atPoints = evaluateAt_ == evaluation::points;
-    const pointField x(atPoints ? deformedPatchPoints() : bodyFacePoints(true));
+    const pointField x(atPoints ? deformedPatchPoints() : bodyFacePoints());
 
     if (warmPatch_.size() != x.size())
     {
@@ -180,7 +180,14 @@ void Foam::nagataContactFvPatchVectorField::project
     {
         gap = g;
         normal = m;
-        position = inTool;
+        // the friction history follows the face centres (anchorAtFaces):
+        // the surface offsets are constant within a time step, so the slip
+        // is the same, and a restart needs no offsets to re-anchor
+        const vectorField deformedCf(patch().Cf() + *this);
+        forAll(position, i)
+        {
+            position[i] = motion.invTransformPoint(deformedCf[i]);
+        }
         return;
     }
 
@@ -220,7 +227,7 @@ Foam::nagataContactFvPatchVectorField::deformedPatchPoints() const
 
 
 Foam::tmp<Foam::pointField>
-Foam::nagataContactFvPatchVectorField::bodyFacePoints(const bool update)
+Foam::nagataContactFvPatchVectorField::bodyFacePoints()
 {
     tmp<pointField> tx(new pointField(patch().Cf() + *this));
     if (evaluateAt_ != evaluation::surface)
@@ -232,7 +239,7 @@ Foam::nagataContactFvPatchVectorField::bodyFacePoints(const bool update)
     // own gap, and a block dragged with friction then never converged
     // (frictionSliding: every step used all 20000 outer iterations)
     const label timeIndex = db().time().timeIndex();
-    if ((update && offsetTimeIndex_ != timeIndex) || surfaceOffset_.size() != size())
+    if (offsetTimeIndex_ != timeIndex || surfaceOffset_.size() != size())
     {
         offsetTimeIndex_ = timeIndex;
         if (!body_)
@@ -1021,7 +1028,7 @@ void Foam::nagataContactFvPatchVectorField::evaluate
 void Foam::nagataContactFvPatchVectorField::anchorAtFaces()
 {
     const septernion motion = toolTransformation();
-    const pointField x(bodyFacePoints(false));
+    const vectorField x(patch().Cf() + *this);
     forAll(x, i)
     {
         position_[i] = motion.invTransformPoint(x[i]);

@@ -260,9 +260,8 @@ private:
 
         //- The body's points whose gaps the faces take: the deformed face
         //- centres, with evaluateAt surface moved onto the body's smoothed
-        //- boundary (offsets recomputed when update is set and the time
-        //- step is new)
-        tmp<pointField> bodyFacePoints(const bool update);
+        //- boundary (offsets computed at the first call of a time step)
+        tmp<pointField> bodyFacePoints();
 
         //- Halve the relaxation factor, not below floor, when the relaxed
         //- force (change dF, total F, this processor's parts) oscillates
