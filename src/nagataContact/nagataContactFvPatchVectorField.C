@@ -80,7 +80,7 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
         rs::readScalar(dict, "relaxationFactor", implicit_ ? 0.5 : 0.01, 0, 1, true);
     evaluateAt_ = evaluation
     (
-        rs::readChoice(dict, "evaluateAt", wordList({"faces", "points", "surface"}), 2)
+        rs::readChoice(dict, "evaluateAt", wordList({"faces", "points", "surface"}), 0)
     );
     featureAngle_ = rs::readScalar(dict, "featureAngle", 60, 0, 180);
     searchRadius_ = dict.found("searchRadius")
@@ -339,7 +339,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     frictionCoeff_(0),
     implicit_(true),
     relaxationFactor_(0.5),
-    evaluateAt_(evaluation::surface),
+    evaluateAt_(evaluation::faces),
     featureAngle_(60),
     searchRadius_(-1),
     releaseTolerance_(1e-3),

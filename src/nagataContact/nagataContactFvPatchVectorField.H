@@ -82,7 +82,7 @@ Usage
         tangentialPenaltyScale | stick stiffness kt = min(k, this (2mu+lambda)/h), > 0 | no | 10
         contactScheme    | implicit or explicit                     | no       | implicit
         relaxationFactor | under-relaxation, (0,1], halved while the relaxed force oscillates: implicit: sliding friction traction; explicit: the traction's rf above | no | implicit 0.5, explicit 0.01
-        evaluateAt       | surface (the face centres moved onto the body's smoothed boundary), faces or points (the paper) | no | surface
+        evaluateAt       | faces, surface (the face centres moved onto the body's smoothed boundary) or points (the paper) | no | faces
         surfaceMotion    | solidBodyMotionFunction dictionary       | no       | none
         searchRadius     | points farther from the tool are open    | no       | 5 face sizes
         releaseTolerance | gap/h above which an active face may open | no      | 1e-3
