@@ -151,20 +151,6 @@ ng_status ng_body_open_points(const ng_body_faces *b, unsigned char *open)
     return NG_OK;
 }
 
-/* Tangent-plane basis of unit n. */
-static void tangent_basis(const double n[3], double t1[3], double t2[3])
-{
-    double a[3] = {1, 0, 0};
-    if (fabs(n[0]) > 0.6)
-    {
-        a[0] = 0;
-        a[1] = 1;
-    }
-    ng_cross(n, a, t1);
-    ng_normalise(t1);
-    ng_cross(n, t1, t2);
-}
-
 /* Add the arc condition of edge v->w to v's normal equations. */
 static void add_arc_condition(const double *xv, const double *xw,
                               const double *nv, const double *nw, double eq[5])
@@ -175,7 +161,7 @@ static void add_arc_condition(const double *xv, const double *xw,
     {
         return;
     }
-    tangent_basis(nv, t1, t2);
+    ng_tangent_basis(nv, t1, t2);
     ng_axpy(nv, 1, nw, sum);
     double a0 = ng_dot(t1, d), a1 = ng_dot(t2, d), r = -ng_dot(sum, d);
     eq[0] += a0*a0;
@@ -307,7 +293,7 @@ void ng_body_open_tilt(size_t n_points, const double *equations,
             continue;
         }
         double *n = normals + 3*v, t1[3], t2[3];
-        tangent_basis(n, t1, t2);
+        ng_tangent_basis(n, t1, t2);
         for (int c = 0; c < 3; ++c)
         {
             n[c] += x0*t1[c] + x1*t2[c];

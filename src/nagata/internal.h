@@ -111,6 +111,20 @@ static inline double ng_normalise(double a[3])
     return len;
 }
 
+/* Tangent-plane basis (t1, t2) of unit n, right-handed with n. */
+static inline void ng_tangent_basis(const double n[3], double t1[3], double t2[3])
+{
+    double a[3] = {1, 0, 0};
+    if (fabs(n[0]) > 0.6)
+    {
+        a[0] = 0;
+        a[1] = 1;
+    }
+    ng_cross(n, a, t1);
+    ng_normalise(t1);
+    ng_cross(n, t1, t2);
+}
+
 static inline double ng_box_dist2(const double lo[3], const double hi[3],
                                   const double p[3])
 {

@@ -104,20 +104,6 @@ static ng_status supplied_normals(ng_surface *s, const double *supplied, long *b
     return NG_OK;
 }
 
-/* Tangent-plane basis of unit n. */
-static void tangent_basis(const double n[3], double t1[3], double t2[3])
-{
-    double a[3] = {1, 0, 0};
-    if (fabs(n[0]) > 0.6)
-    {
-        a[0] = 0;
-        a[1] = 1;
-    }
-    ng_cross(n, a, t1);
-    ng_normalise(t1);
-    ng_cross(n, t1, t2);
-}
-
 /* Whether point w has fan neighbours on both sides along the unit direction
  * u (each within acos(0.8) = 37 degrees of +-u). */
 static int balanced_along(const ng_surface *s, const size_t *start,
@@ -163,7 +149,7 @@ static void boundary_sweep(const ng_surface *s, const size_t *start,
             }
             const double *n0 = old + 3*entries[i];
             double t1[3], t2[3];
-            tangent_basis(n0, t1, t2);
+            ng_tangent_basis(n0, t1, t2);
             double m00 = 0, m01 = 0, m11 = 0, r0 = 0, r1 = 0;
             for (size_t j = start[v]; j < start[v + 1]; ++j)
             {
@@ -244,7 +230,7 @@ static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
                        ng_index root, double n[3])
 {
     double t1[3], t2[3], A[5][6] = {{0}};
-    tangent_basis(n, t1, t2);
+    ng_tangent_basis(n, t1, t2);
     ng_index seen[64];
     int n_seen = 0;
     for (size_t j = 0; j < m; ++j)
