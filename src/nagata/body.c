@@ -75,11 +75,14 @@ static void face_normal(const ng_body_faces *b, size_t f, double n[3])
 ng_status ng_body_normal_sums(const ng_body_faces *b, double *sums)
 {
     ng_status st = check_body(b);
-    if (st != NG_OK || !sums)
+    if (st != NG_OK || (b->n_points && !sums))
     {
         return st != NG_OK ? st : NG_ERR_INVALID;
     }
-    memset(sums, 0, 3*b->n_points*sizeof *sums);
+    if (b->n_points)
+    {
+        memset(sums, 0, 3*b->n_points*sizeof *sums);
+    }
     for (size_t f = 0; f < b->n_faces; ++f)
     {
         ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
@@ -110,7 +113,7 @@ static int compare_edges(const void *a, const void *b)
 ng_status ng_body_open_points(const ng_body_faces *b, unsigned char *open)
 {
     ng_status st = check_body(b);
-    if (st != NG_OK || !open)
+    if (st != NG_OK || (b->n_points && !open))
     {
         return st != NG_OK ? st : NG_ERR_INVALID;
     }
@@ -133,7 +136,10 @@ ng_status ng_body_open_points(const ng_body_faces *b, unsigned char *open)
         }
     }
     qsort(edges, n_edges, 2*sizeof *edges, compare_edges);
-    memset(open, 0, b->n_points);
+    if (b->n_points)
+    {
+        memset(open, 0, b->n_points);
+    }
     for (size_t i = 0; i < n_edges;)
     {
         size_t j = i + 1;
@@ -308,7 +314,8 @@ ng_status ng_body_surface_offsets(const ng_body_faces *b, const double *normals,
                                   double *offsets)
 {
     ng_status st = check_body(b);
-    if (st != NG_OK || !normals || !offsets || !(feature_angle >= 0))
+    if (st != NG_OK || (b->n_points && !normals) || (b->n_faces && !offsets)
+        || !(feature_angle >= 0))
     {
         return st != NG_OK ? st : NG_ERR_INVALID;
     }
@@ -340,7 +347,7 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
                           double *offsets)
 {
     ng_status st = check_body(b);
-    if (st != NG_OK || !offsets)
+    if (st != NG_OK || (b->n_faces && !offsets))
     {
         return st != NG_OK ? st : NG_ERR_INVALID;
     }

@@ -80,7 +80,7 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
         rs::readScalar(dict, "relaxationFactor", implicit_ ? 0.5 : 0.01, 0, 1, true);
     evaluateAt_ = evaluation
     (
-        rs::readChoice(dict, "evaluateAt", wordList({"faces", "points", "surface"}), 0)
+        rs::readChoice(dict, "evaluateAt", wordList({"faces", "points", "surface"}), 2)
     );
     featureAngle_ = rs::readScalar(dict, "featureAngle", 60, 0, 180);
     searchRadius_ = dict.found("searchRadius")
@@ -226,6 +226,17 @@ Foam::nagataContactFvPatchVectorField::deformedPatchPoints() const
 }
 
 
+Foam::tmp<Foam::vectorField>
+Foam::nagataContactFvPatchVectorField::surfaceOffsets() const
+{
+    if (!body_)
+    {
+        body_.reset(new nagataBodySurface(patch()));
+    }
+    return body_->offsets(deformedPatchPoints(), featureAngle_);
+}
+
+
 Foam::tmp<Foam::pointField>
 Foam::nagataContactFvPatchVectorField::bodyFacePoints()
 {
@@ -237,16 +248,22 @@ Foam::nagataContactFvPatchVectorField::bodyFacePoints()
     // Once per time step, from the state the step starts from: offsets
     // that follow the outer iterations feed the body's shape back into its
     // own gap, and a block dragged with friction then never converged
-    // (frictionSliding: every step used all 20000 outer iterations)
+    // (frictionSliding: every step used all 20000 outer iterations).  After
+    // a restart the written ones: recomputed from D as written (10 digits),
+    // the shape's round-off of the large displacement moved the gaps by
+    // 1e-13 of 1e-5, and the restart differed by 3e-8
     const label timeIndex = db().time().timeIndex();
     if (offsetTimeIndex_ != timeIndex || surfaceOffset_.size() != size())
     {
         offsetTimeIndex_ = timeIndex;
-        if (!body_)
+        if (offsetsPending_ && surfaceOffset_.size() == size())
         {
-            body_.reset(new nagataBodySurface(patch()));
+            offsetsPending_ = false;
         }
-        surfaceOffset_ = body_->offsets(deformedPatchPoints(), featureAngle_);
+        else
+        {
+            surfaceOffset_ = surfaceOffsets();
+        }
     }
     tx.ref() += surfaceOffset_;
     return tx;
@@ -339,7 +356,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     frictionCoeff_(0),
     implicit_(true),
     relaxationFactor_(0.5),
-    evaluateAt_(evaluation::faces),
+    evaluateAt_(evaluation::surface),
     featureAngle_(60),
     searchRadius_(-1),
     releaseTolerance_(1e-3),
@@ -355,6 +372,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     gap_(p.size(), GREAT),
     openCount_(p.size(), 0),
     offsetTimeIndex_(-1),
+    offsetsPending_(false),
     forceChange_(0),
     omega_(0.5),
     timeIndex_(-1),
@@ -388,6 +406,11 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     }
     // the body points, once a run has computed them (decomposePar of the
     // initial field writes none)
+    if (dict.found("contactSurfaceOffset"))
+    {
+        surfaceOffset_ = vectorField("contactSurfaceOffset", dict, n);
+        offsetsPending_ = true;
+    }
     if (dict.found("contactPosition"))
     {
         position_ = vectorField("contactPosition", dict, n);
@@ -459,6 +482,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     gap_(ptf.gap_, mapper),
     openCount_(p.size(), 0),
     offsetTimeIndex_(-1),
+    offsetsPending_(ptf.offsetsPending_),
     forceChange_(0),
     omega_(ptf.omega_),
     timeIndex_(ptf.timeIndex_),
@@ -466,7 +490,14 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     seconds_(ptf.seconds_),
     positionKnown_(ptf.positionKnown_),
     warned_(ptf.warned_)
-{}
+{
+    // written offsets not used yet (decomposePar, reconstructPar) travel
+    // with the faces; others are recomputed for the new patch
+    if (offsetsPending_)
+    {
+        surfaceOffset_ = vectorField(ptf.surfaceOffset_, mapper);
+    }
+}
 
 
 Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
@@ -498,7 +529,9 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
+    surfaceOffset_(ptf.surfaceOffset_),
     offsetTimeIndex_(-1),
+    offsetsPending_(ptf.offsetsPending_),
     forceChange_(ptf.forceChange_),
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
@@ -541,7 +574,9 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     activeOld_(ptf.activeOld_),
     gap_(ptf.gap_),
     openCount_(ptf.openCount_),
+    surfaceOffset_(ptf.surfaceOffset_),
     offsetTimeIndex_(-1),
+    offsetsPending_(ptf.offsetsPending_),
     forceChange_(ptf.forceChange_),
     omega_(ptf.omega_),
     warmPatch_(ptf.warmPatch_),
@@ -560,7 +595,14 @@ void Foam::nagataContactFvPatchVectorField::autoMap(const fvPatchFieldMapper& m)
 {
     directionMixedFvPatchVectorField::autoMap(m);
     body_.clear();              // the patch's topology changed: set up anew
-    surfaceOffset_.clear();
+    if (offsetsPending_)
+    {
+        surfaceOffset_.autoMap(m);
+    }
+    else
+    {
+        surfaceOffset_.clear();
+    }
     traction_.autoMap(m);
     tractionT_.autoMap(m);
     position_.autoMap(m);
@@ -583,9 +625,14 @@ void Foam::nagataContactFvPatchVectorField::rmap
 {
     directionMixedFvPatchVectorField::rmap(ptf, addr);
     body_.clear();
-    surfaceOffset_.clear();
     const nagataContactFvPatchVectorField& t =
         refCast<const nagataContactFvPatchVectorField>(ptf);
+    if (t.offsetsPending_)
+    {
+        surfaceOffset_.setSize(size(), Zero);
+        surfaceOffset_.rmap(t.surfaceOffset_, addr);
+        offsetsPending_ = true;
+    }
     traction_.rmap(t.traction_, addr);
     tractionT_.rmap(t.tractionT_, addr);
     position_.rmap(t.position_, addr);
@@ -1050,6 +1097,21 @@ void Foam::nagataContactFvPatchVectorField::write(Ostream& os) const
         position_.writeEntry("contactPosition", os);
     }
     active_.writeEntry("contactActive", os);
+    if (evaluateAt_ == evaluation::surface)
+    {
+        // the offsets the next time step starts from (restart: exactly the
+        // uninterrupted run's)
+        if (offsetsPending_)
+        {
+            surfaceOffset_.writeEntry("contactSurfaceOffset", os);
+        }
+        else if (offsetTimeIndex_ >= 0)
+        {
+            // a solver run (not decomposePar: a processor's offsets taken
+            // without its neighbours would see its processor edges as open)
+            surfaceOffsets()().writeEntry("contactSurfaceOffset", os);
+        }
+    }
     refValue().writeEntry("refValue", os);
     refGrad().writeEntry("refGradient", os);
     valueFraction().writeEntry("valueFraction", os);

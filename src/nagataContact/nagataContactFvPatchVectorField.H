@@ -207,9 +207,12 @@ private:
         //- evaluateAt surface: the body's smoothed boundary (set up on
         //- first use) and the offsets from the deformed face centres to it,
         //- computed at the first projection of time step offsetTimeIndex_
-        autoPtr<nagataBodySurface> body_;
+        mutable autoPtr<nagataBodySurface> body_;
         vectorField surfaceOffset_;
         label offsetTimeIndex_;
+        //- surfaceOffset_ was read (contactSurfaceOffset, written by the
+        //- run that stopped) and is the next time step's
+        bool offsetsPending_;
 
         //- The relaxed force's last change (explicit scheme: normal force;
         //- implicit: sliding friction) and the relaxation factor
@@ -254,6 +257,10 @@ private:
         //- The friction history's anchors: the face centres where the last
         //- evaluation left them, in the tool's frame
         void anchorAtFaces();
+
+        //- Offsets from the deformed face centres to the body's smoothed
+        //- boundary, for D as it is now
+        tmp<vectorField> surfaceOffsets() const;
 
         //- Deformed patch points: local points plus D interpolated to them
         tmp<pointField> deformedPatchPoints() const;

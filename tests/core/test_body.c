@@ -292,6 +292,26 @@ static void test_crease_keeps_faces_flat(void **state)
     assert_true(rounded > 0.01);
 }
 
+/* A processor may hold no face of the patch: nothing to do, no error; a
+ * face of two corners is refused. */
+static void test_empty_and_invalid(void **state)
+{
+    (void)state;
+    const ng_index start[] = {0, 2};
+    const ng_index corners[] = {0, 1};
+    const double pts[] = {0, 0, 0, 1, 0, 0};
+    ng_body_faces none = {0, NULL, 0, start, NULL};
+    assert_int_equal(ng_body_offsets(&none, 60, NULL, NULL, NULL), NG_OK);
+    ng_body_faces line = {2, pts, 1, start, corners};
+    double offsets[3];
+    assert_int_equal(ng_body_offsets(&line, 60, NULL, NULL, offsets), NG_ERR_INVALID);
+    const double bad[] = {0, 0, 0, 1, 0, 0, NAN, 1, 0};
+    const ng_index tri[] = {0, 1, 2};
+    const ng_index tri_start[] = {0, 3};
+    ng_body_faces nan = {3, bad, 1, tri_start, tri};
+    assert_int_equal(ng_body_offsets(&nan, 60, NULL, NULL, offsets), NG_ERR_NONFINITE);
+}
+
 int run_body_tests(void)
 {
     const struct CMUnitTest tests[] =
@@ -302,6 +322,7 @@ int run_body_tests(void)
         cmocka_unit_test(test_skewed_arc),
         cmocka_unit_test(test_triangle_centre_is_nagata),
         cmocka_unit_test(test_crease_keeps_faces_flat),
+        cmocka_unit_test(test_empty_and_invalid),
     };
     return cmocka_run_group_tests_name("body", tests, NULL, NULL);
 }
