@@ -14,8 +14,8 @@ Description
     solves for a correction Dcorr with its own boundary conditions: it would
     need a Dcorr variant of this condition, which does not exist yet.)
 
-    On every outer iteration: the deformed patch points (face centres, or
-    patch points with evaluateAt points) are mapped into the tool's own frame
+    On every outer iteration: the body's evaluation points are mapped into
+    the tool's own frame
     (inverse of surfaceMotion: the surface is never rebuilt), projected onto
     the smoothed surface by the nagata core, and the contact law gives a
     penalty pressure p = k max(0, -gap) and a Coulomb friction traction.
@@ -39,6 +39,14 @@ Description
     0.1 on a block), the same for every penalty.  The log line reports the
     rf a step ended with.
 
+    Evaluation points (evaluateAt): surface (default), the deformed face
+    centres moved onto the body's smoothed boundary, the centres of Nagata
+    patches over the deformed faces (nagataBodySurface; on a curved body a
+    face centre lies inside it by the chord's sagitta), the offsets taken
+    once per time step; faces, the deformed face centres; points, the
+    deformed patch points, their gaps and normals taken to the faces by
+    inverse distance (the paper).
+
     Active set: a face enters contact when its gap turns negative and leaves
     only after its gap has exceeded releaseTolerance*h for releaseIterations
     outer iterations in a row (h the cell size at the face): the hysteresis
@@ -50,7 +58,8 @@ Description
     The state of the last converged time step (tangential traction and the
     body point in the tool's frame: the friction history) and the contact
     traction are patch fields written with D (contactTraction,
-    contactTangentialTraction, contactPosition, contactActive), with the
+    contactTangentialTraction, contactPosition, contactActive, and with
+    evaluateAt surface contactSurfaceOffset, the next step's offsets), with the
     condition's last coefficients (refValue, refGradient, valueFraction), so
     a restart continues where the run stopped and decomposePar/
     reconstructPar carry them.

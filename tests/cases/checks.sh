@@ -72,8 +72,8 @@ within()
     awk -v x="$1" -v lo="$2" -v hi="$3" 'BEGIN { exit !(x >= lo && x <= hi) }'
 }
 
-# The compressed tube (paper 5.1), issue 3: on the non-conformal mesh B,
-# Nagata within 2% of Lame with an oscillation below 2%; flat clearly
+# The compressed tube (paper 5.1), issues 3 and 11: on the non-conformal
+# mesh B, Nagata within 0.5% of Lame with an oscillation below 2%; flat clearly
 # oscillating; mesh A close to Lame for both; the implicit scheme within
 # 1.5x the outer iterations of the same case with its traction prescribed.
 check_compressed_tube()
@@ -82,11 +82,17 @@ check_compressed_tube()
     ./Allrun > log.Allrun 2>&1 || { tail -n 20 log.Allrun; return 1; }
     cat results.md
     local csv=results.csv ok=0 e o
-    for v in A-nagata A-flat B-nagata
+    # Nagata with the gap on the body's smoothed boundary (evaluateAt
+    # surface): within 0.5% of Lame (measured +0.05%; face centres gave
+    # -1.21%); flat within 2% on the conformal mesh A (its chords' sagitta:
+    # +1.28%)
+    for v in A-nagata B-nagata
     do
         e=$(csv_field $csv $v error)
-        within "$e" -0.02 0.02 || { echo "FAIL: $v error against Lame $e (limit 2%)"; ok=1; }
+        within "$e" -0.005 0.005 || { echo "FAIL: $v error against Lame $e (limit 0.5%)"; ok=1; }
     done
+    e=$(csv_field $csv A-flat error)
+    within "$e" -0.02 0.02 || { echo "FAIL: A-flat error against Lame $e (limit 2%)"; ok=1; }
     o=$(csv_field $csv B-nagata oscillation)
     within "$o" 0 0.02 || { echo "FAIL: B-nagata oscillation $o (limit 2%)"; ok=1; }
     local of
@@ -227,6 +233,34 @@ check_half_tube()
         || { echo "FAIL: 2442 outer iterations per increment: Nagata $i2442n, more than flat's $i2442f"; ok=1; }
     [ "$ok" = 0 ] && echo "580 ripple Nagata $rn vs flat $rf; mean Fn $fn vs $fn2 (2442); Ft/Fn $(csv_field $csv 580-nagata Ft_over_Fn), $(csv_field $csv 2442-nagata Ft_over_Fn); outer iterations per increment Nagata/flat: 580 $i580n/$i580f, 2442 $i2442n/$i2442f"
     return $ok
+}
+
+# The paper's 5.2 case against CalculiX (issue 11): the tutorial's
+# contactor and drive, Nagata on the 2484-triangle tube (the same to 4
+# digits as a structured 96 x 96 tube), against ccx on the same nodes with
+# the same penalty (tests/reference/calculix/halfTube, node-to-surface) on a
+# faceted tube of 384 and 768 facets, extrapolated to a smooth tube (the
+# facets' error falls as 1/N^2).  Normal force within 3%, |Ft|/|Fn| within
+# 1% (measured -2.6% and -0.3%).
+check_half_tube_calculix()
+{
+    cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean > /dev/null 2>&1
+    ./Allrun -only 2442-nagata > log.Allrun 2>&1 || { tail -n 20 log.Allrun; return 1; }
+    local n
+    for n in 384 768
+    do
+        "$top/tests/reference/calculix/halfTube" -segments $n -dir "$PWD/ccx$n" > log.ccx$n 2>&1 \
+            || { tail -n 20 log.ccx$n; return 1; }
+    done
+    awk -v fo="$(csv_field results.csv 2442-nagata mean_Fn)" \
+        -v ro="$(csv_field results.csv 2442-nagata Ft_over_Fn)" '
+        FNR == 1 { file++ }
+        { f[file] = $3; r[file] = $7 }
+        END {
+            fc = f[2] + (f[2] - f[1])/3; rc = r[2] + (r[2] - r[1])/3
+            printf "Fn %.5g against CalculiX %.5g (384: %.5g, 768: %.5g): %+.2f%%; |Ft|/|Fn| %.5g against %.5g: %+.2f%%\n", fo, fc, f[1], f[2], 100*(fo/fc - 1), ro, rc, 100*(ro/rc - 1)
+            exit !((fo/fc - 1)^2 < 0.03^2 && (ro/rc - 1)^2 < 0.01^2)
+        }' ccx384/summary ccx768/summary
 }
 
 # OpenFOAM's solver performance record (issue 4): the condition keeps only
