@@ -114,6 +114,30 @@ check_compressed_tube()
     return $ok
 }
 
+# A coarse arc (issue 11): the compressed tube in a tool of 15-degree
+# facets (C: 7 facets from -7.5 to 97.5 degrees), Nagata.  With the gap on
+# the body's smoothed boundary (evaluateAt surface) the mean radial stress
+# is within 0.5% of Lame (measured -0.08%; the face centres gave -1.33%),
+# and its face-to-face oscillation, the parabolic edges' own, no worse than
+# with the face centres (12.50% against 12.66%; points: 26.6%).
+check_coarse_arc()
+{
+    cp -r "$top/tutorials/compressedTube" . && cd compressedTube && ./Allclean > /dev/null 2>&1
+    local e
+    for e in faces surface
+    do
+        ./Allrun -only C-nagata -evaluateAt $e > log.Allrun.$e 2>&1 || { tail -n 20 log.Allrun.$e; return 1; }
+        cp results.csv results.$e.csv
+    done
+    local es os of
+    es=$(csv_field results.surface.csv C-nagata error)
+    os=$(csv_field results.surface.csv C-nagata oscillation)
+    of=$(csv_field results.faces.csv C-nagata oscillation)
+    echo "15-degree facets, Nagata: error $es with evaluateAt surface ($(csv_field results.faces.csv C-nagata error) with faces); oscillation $os ($of with faces)"
+    within "$es" -0.005 0.005 || { echo "FAIL: error against Lame $es (limit 0.5%)"; return 1; }
+    within "$os" 0 "$of" || { echo "FAIL: oscillation $os, above the face centres' $of"; return 1; }
+}
+
 # The function object's force equals the integral of the written contact
 # traction (1e-6 relative), and p times the contact area (the resultant of the
 # mean pressure over the faces in contact, 1%).
