@@ -60,35 +60,49 @@ Foam::nagataBodySurface::nagataBodySurface(const fvPatch& patch)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::offsets
+namespace
+{
+
+ng_body_faces bodyFaces
 (
-    const pointField& deformedPoints,
-    const scalar featureAngle
+    const Foam::pointField& points,
+    const Foam::List<int32_t>& faceStart,
+    const Foam::List<int32_t>& facePoints
+)
+{
+    static_assert(sizeof(Foam::vector) == 3*sizeof(double), "vector layout");
+    return
+    {
+        size_t(points.size()), points.cdata()->cdata(),
+        size_t(faceStart.size() - 1), faceStart.cdata(), facePoints.cdata()
+    };
+}
+
+} // End anonymous namespace
+
+
+void Foam::nagataBodySurface::check(const int status) const
+{
+    if (status != NG_OK)
+    {
+        FatalErrorInFunction
+            << "patch " << patch_.name() << ": the body's deformed boundary: "
+            << ng_strerror(ng_status(status)) << exit(FatalError);
+    }
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::pointNormals
+(
+    const pointField& deformedPoints
 ) const
 {
     const polyMesh& mesh = patch_.boundaryMesh().mesh();
     const labelList& meshPoints = patch_.patch().meshPoints();
-    const ng_body_faces body =
-    {
-        size_t(deformedPoints.size()),
-        deformedPoints.cdata()->cdata(),
-        size_t(patch_.size()),
-        faceStart_.cdata(),
-        facePoints_.cdata()
-    };
-    static_assert(sizeof(vector) == 3*sizeof(double), "vector layout");
+    const ng_body_faces body = bodyFaces(deformedPoints, faceStart_, facePoints_);
 
-    auto check = [&](const ng_status st)
-    {
-        if (st != NG_OK)
-        {
-            FatalErrorInFunction
-                << "patch " << patch_.name() << ": the body's deformed boundary: "
-                << ng_strerror(st) << exit(FatalError);
-        }
-    };
-
-    vectorField normals(deformedPoints.size());
+    tmp<vectorField> tnormals(new vectorField(deformedPoints.size()));
+    vectorField& normals = tnormals.ref();
     check(ng_body_normal_sums(&body, normals.data()->data()));
     syncTools::syncPointList(mesh, meshPoints, normals, plusEqOp<vector>(), vector::zero);
     normals /= max(mag(normals), VSMALL);
@@ -129,14 +143,27 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::offsets
             normals.data()->data()
         );
     }
+    return tnormals;
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::offsets
+(
+    const pointField& deformedPoints,
+    const scalar featureAngle
+) const
+{
+    const ng_body_faces body = bodyFaces(deformedPoints, faceStart_, facePoints_);
+    const vectorField normals(pointNormals(deformedPoints));
 
     tmp<vectorField> toffsets(new vectorField(patch_.size()));
+    vectorField& off = toffsets.ref();
     check
     (
         ng_body_surface_offsets
         (
             &body, normals.cdata()->cdata(), featureAngle, nullptr,
-            toffsets.ref().data()->data()
+            off.data()->data()
         )
     );
 
@@ -144,7 +171,6 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::offsets
     // area-weighted centroid, which differs from it on faces that are not
     // parallelograms
     const faceList& faces = patch_.patch().localFaces();
-    vectorField& off = toffsets.ref();
     forAll(faces, facei)
     {
         const face& f = faces[facei];

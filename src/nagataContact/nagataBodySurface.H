@@ -50,6 +50,16 @@ class nagataBodySurface
         List<unsigned char> open_;
 
 
+    // Private Member Functions
+
+        //- Fatal error naming the patch unless status is NG_OK
+        void check(const int status) const;
+
+        //- Unit point normals of the deformed patch, over all processors,
+        //- corrected at the open points
+        tmp<vectorField> pointNormals(const pointField& deformedPoints) const;
+
+
 public:
 
     // Constructors
