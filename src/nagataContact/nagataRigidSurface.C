@@ -5,6 +5,7 @@
 #include "nagataRigidSurface.H"
 #include "Time.H"
 #include "triSurface.H"
+#include "nagataStlReader.H"
 #include "OSspecific.H"
 
 #include <cstring>
@@ -168,90 +169,6 @@ const Foam::nagataRigidSurface& Foam::nagataRigidSurface::New
 }
 
 
-// What OpenFOAM's STL reader cannot say: it takes a file for binary only when
-// its size matches the triangle count in the header, and otherwise parses it
-// as ASCII, where binary bytes crash the scanner (exit 2, no message).  So: a
-// file not starting with "solid" must hold the 84-byte header and 50 bytes per
-// announced triangle, with finite coordinates; one starting with "solid"
-// must be text.
-static void checkStl(const Foam::fileName& file, const Foam::dictionary& dict)
-{
-    using namespace Foam;
-    std::ifstream is(file, std::ios::binary);
-    const std::string bytes
-    (
-        (std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>()
-    );
-    std::size_t pos = 0;
-    while (pos < bytes.size() && pos < 80 && std::isspace(bytes[pos]))
-    {
-        ++pos;
-    }
-    const bool solid =
-        bytes.size() >= pos + 5
-     && strncasecmp(bytes.c_str() + pos, "solid", 5) == 0;
-    if (bytes.empty())
-    {
-        FatalIOErrorInFunction(dict)
-            << "surface file " << file << " is empty" << nl
-            << exit(FatalIOError);
-    }
-    if (!solid)
-    {
-        if (bytes.size() < 84)
-        {
-            FatalIOErrorInFunction(dict)
-                << "surface file " << file << ": neither an ASCII STL (it does"
-                << " not start with 'solid') nor a binary STL (" << bytes.size()
-                << " bytes, shorter than the 84-byte header)" << nl
-                << exit(FatalIOError);
-        }
-        uint32_t nTris = 0;
-        std::memcpy(&nTris, bytes.data() + 80, 4);
-        const double expected = 84 + 50.0*nTris;
-        if (bytes.size() < expected)
-        {
-            FatalIOErrorInFunction(dict)
-                << "surface file " << file << ": truncated binary STL: its"
-                << " header announces " << nTris << " triangles ("
-                << expected << " bytes), the file has " << bytes.size()
-                << " bytes" << nl << exit(FatalIOError);
-        }
-        // the reader merges points by sorting them: NaN or Inf traps
-        for (uint32_t t = 0; t < nTris; ++t)
-        {
-            for (int k = 0; k < 9; ++k)
-            {
-                float x;
-                std::memcpy(&x, bytes.data() + 84 + 50*std::size_t(t) + 12 + 4*k, 4);
-                if (!std::isfinite(x))
-                {
-                    FatalIOErrorInFunction(dict)
-                        << "surface file " << file << ": binary STL triangle "
-                        << t << " (counting from 0), corner " << k/3
-                        << ": non-finite coordinate " << x << nl
-                        << exit(FatalIOError);
-                }
-            }
-        }
-        return;
-    }
-    for (std::size_t i = 0; i < bytes.size(); ++i)
-    {
-        const unsigned char c = bytes[i];
-        if (c == 0 || (c < 32 && !std::isspace(c)) || c == 127)
-        {
-            FatalIOErrorInFunction(dict)
-                << "surface file " << file << ": starts with 'solid' as an"
-                << " ASCII STL does, but holds binary data (byte " << i
-                << "): a damaged file, or a binary STL whose header begins"
-                << " with 'solid' (change the first 5 bytes)" << nl
-                << exit(FatalIOError);
-        }
-    }
-}
-
-
 Foam::triSurface Foam::nagataRigidSurface::readFile
 (
     const fileName& file,
@@ -265,9 +182,9 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
             << " does not exist (surfaces are read from constant/triSurface)"
             << nl << exit(FatalIOError);
     }
-    if (file.hasExt("stl") || file.hasExt("STL") || file.hasExt("stlb"))
+    if (nagataStlReader::isStl(file))
     {
-        checkStl(file, dict);
+        return nagataStlReader::read(file, dict);
     }
 
     // The reader's own errors (a syntax error, a non-number), caught to say

@@ -105,10 +105,10 @@ public:
             const dictionary& dict
         );
 
-        //- Read a surface file with OpenFOAM's triSurface reader, after
-        //- checking what that reader cannot report (a truncated binary STL,
-        //- binary bytes in an ASCII one); a missing, empty or unreadable file
-        //- stops with a FatalIOError naming it (dict gives the context)
+        //- Read a surface file: STL (any case of the extension) in double
+        //- precision by nagataStlReader, other formats by OpenFOAM's
+        //- triSurface reader; a missing, empty or unreadable file stops with
+        //- a FatalIOError naming it (dict gives the context)
         static triSurface readFile
         (
             const fileName& file,

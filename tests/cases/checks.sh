@@ -592,6 +592,47 @@ check_friction_sliding()
     return $ok
 }
 
+# Coordinates in double precision (issue 12): the sliding block and its
+# plane moved to y = 1.1 m and pressed by 10 um, the plane read from an ASCII
+# STL, the same file named .STL, and an OBJ.  OpenFOAM's own reader keeps
+# ASCII STL points as float (1.1 is then 2.4e-8 m off, 0.24% of the force);
+# the three forces must agree to 1e-9.
+check_stl_precision()
+{
+    sed -i "s/DRAG/0/" 0/D
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || return 1
+    transformPoints -translate '(0 1.1 0)' > log.transformPoints 2>&1 || return 1
+    awk 'BEGIN { y = 1.1
+        printf "solid plane\n"
+        split("-0.02 -0.01 0.02 0.02 0.02 -0.01 -0.02 -0.01 -0.02 0.02 0.02 0.02", c, " ")
+        for (t = 0; t < 2; t++) {
+            printf "  facet normal 0 1 0\n    outer loop\n"
+            for (k = 0; k < 3; k++) printf "      vertex %.17g %.17g %.17g\n", c[6*t + 2*k + 1], y, c[6*t + 2*k + 2]
+            printf "    endloop\n  endfacet\n"
+        }
+        printf "endsolid plane\n" }' > constant/triSurface/plane.stl
+    cp constant/triSurface/plane.stl constant/triSurface/PLANE.STL
+    awk 'BEGIN { y = 1.1
+        printf "v -0.02 %.17g -0.01\nv 0.02 %.17g 0.02\nv 0.02 %.17g -0.01\nv -0.02 %.17g 0.02\n", y, y, y, y
+        printf "f 1 4 2\nf 1 2 3\n" }' > constant/triSurface/plane.obj
+    local f
+    for f in plane.stl PLANE.STL plane.obj
+    do
+        foamDictionary -entry boundaryField.bottom.surface -set $f 0/D > /dev/null
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$f 2>&1 || { tail -n 20 log.$f; return 1; }
+        tail -n 1 postProcessing/contact/0/bottom.dat | awk -v f=$f '{ print f, $3 }' >> forces
+    done
+    awk '{ F[NR] = $2; name[NR] = $1 }
+        END {
+            d = 0
+            for (i = 2; i <= 3; i++) { x = (F[i] - F[1])/F[1]; if (x < 0) x = -x; if (x > d) d = x }
+            printf "plane at y = 1.1 m pressed by 10 um: Fy %.10g (%s), %.10g (%s), %.10g (%s): %.1e apart\n", F[1], name[1], F[2], name[2], F[3], name[3], d
+            exit !(F[1] > 0 && d <= 1e-9)
+        }' forces
+}
+
 # nagataSurface (issue 3): on the 13-facet tube strip of radius 64 mm, the
 # largest flat-to-Nagata distance is the sagitta R(1 - cos(theta/2)) of a
 # facet of theta = 98/13 degrees, to 2% (the Nagata arc is within 1e-6 R of
