@@ -186,6 +186,18 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
     {
         return nagataStlReader::read(file, dict);
     }
+    // What OpenFOAM v1912's triSurface reads (checked on Debian's build;
+    // its own message for others lists no extension at all)
+    const wordList readable({"obj", "vtk", "off", "gts", "ftr", "ac", "nas", "tri"});
+    if (!readable.found(file.ext()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "surface file " << file << ": the format '." << file.ext()
+            << "' is not read. Readable: .stl (ASCII or binary, the extension"
+            << " in any case), .stlb, and in lower case .obj, .vtk (legacy;"
+            << " ParaView writes it from a .vtp), .off, .gts, .ftr, .ac, .nas,"
+            << " .tri" << nl << exit(FatalIOError);
+    }
 
     // The reader's own errors (a syntax error, a non-number), caught to say
     // which file they are about

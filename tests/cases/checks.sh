@@ -468,6 +468,17 @@ check_bad_surface()
     expect zeroArea.stl "zero-area triangle" "triangle 0 ("
     expect duplicate.stl "same three points" "triangle 1 (" "repeats triangle 0"
     expect nonManifold.stl "more than two triangles" "triangle 26 (" "meets triangle"
+    # a format triSurface does not read: the message lists those it does
+    surfaceConvert good.stl good.vtp > log.vtp 2>&1 || return 1
+    cp good.vtp constant/triSurface/rigidTube.vtp
+    foamDictionary -entry boundaryField.outer.surface -set rigidTube.vtp 0/D > /dev/null
+    rm -rf 1 postProcessing
+    solidDisplacementFoam > log.vtp 2>&1
+    local vtpStatus=$?
+    n=$((n + 1))
+    expect_fatal log.vtp $vtpStatus vtp "rigidTube.vtp" "format '.vtp' is not read" "Readable: .stl" ".obj" || ok=1
+    echo "good.vtp: $(grep -A1 -m1 'FATAL' log.vtp | tail -n 1 | cut -c1-160)"
+    foamDictionary -entry boundaryField.outer.surface -set rigidTube.stl 0/D > /dev/null
 
     # repaired orientation, and the same force as the clean surface
     local f
