@@ -224,22 +224,17 @@ static ng_status neighbour_lists(const ng_body_faces *b, size_t **start_out,
     return NG_OK;
 }
 
-/* Whether point w has neighbours on both sides along the unit direction u
- * (each within acos(0.8) = 37 degrees of +-u): then its summed normal is
- * balanced along u and may anchor an arc condition along u. */
+/* Whether point w is balanced along the unit direction u: then its summed
+ * normal may anchor an arc condition along u. */
 static int balanced_along(const ng_body_faces *b, const size_t *start,
                           const ng_index *list, size_t w, const double u[3])
 {
     double lo = 0, hi = 0;
     for (size_t i = start[w]; i < start[w + 1]; ++i)
     {
-        double d[3];
-        ng_sub(b->points + 3*(size_t)list[i], b->points + 3*w, d);
-        double len = ng_norm(d), c = len > 0 ? ng_dot(d, u)/len : 0;
-        lo = fmin(lo, c);
-        hi = fmax(hi, c);
+        ng_widen_cos_range(b->points + 3*(size_t)list[i], b->points + 3*w, u, &lo, &hi);
     }
-    return lo < -0.8 && hi > 0.8;
+    return ng_balanced(lo, hi);
 }
 
 ng_status ng_body_open_equations(const ng_body_faces *b, const double *normals,

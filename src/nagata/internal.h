@@ -125,6 +125,27 @@ static inline void ng_tangent_basis(const double n[3], double t1[3], double t2[3
     ng_cross(n, t1, t2);
 }
 
+/* The range [lo, hi] of the cosines between neighbour directions q - w and a
+ * unit direction u, widened by neighbour q; a point is balanced along u when
+ * it has neighbours on both sides, each within acos(NG_BALANCED_COS) = 37
+ * degrees of +-u (its summed normal is then symmetric along u). */
+#define NG_BALANCED_COS 0.8
+
+static inline void ng_widen_cos_range(const double q[3], const double w[3],
+                                      const double u[3], double *lo, double *hi)
+{
+    double d[3];
+    ng_sub(q, w, d);
+    double len = ng_norm(d), c = len > 0 ? ng_dot(d, u)/len : 0;
+    *lo = fmin(*lo, c);
+    *hi = fmax(*hi, c);
+}
+
+static inline int ng_balanced(double lo, double hi)
+{
+    return lo < -NG_BALANCED_COS && hi > NG_BALANCED_COS;
+}
+
 static inline double ng_box_dist2(const double lo[3], const double hi[3],
                                   const double p[3])
 {

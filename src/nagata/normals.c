@@ -104,8 +104,7 @@ static ng_status supplied_normals(ng_surface *s, const double *supplied, long *b
     return NG_OK;
 }
 
-/* Whether point w has fan neighbours on both sides along the unit direction
- * u (each within acos(0.8) = 37 degrees of +-u). */
+/* Whether point w's fan is balanced along the unit direction u. */
 static int balanced_along(const ng_surface *s, const size_t *start,
                           const size_t *entries, size_t w, const double u[3])
 {
@@ -116,14 +115,11 @@ static int balanced_along(const ng_surface *s, const size_t *start,
         int k = (int)(entries[i]%3);
         for (int o = 1; o <= 2; ++o)
         {
-            double d[3];
-            ng_sub(s->points + 3*s->tris[3*t + (k + o)%3], s->points + 3*w, d);
-            double c = ng_dot(d, u)/ng_norm(d);
-            lo = fmin(lo, c);
-            hi = fmax(hi, c);
+            ng_widen_cos_range(s->points + 3*s->tris[3*t + (k + o)%3], s->points + 3*w,
+                               u, &lo, &hi);
         }
     }
-    return lo < -0.8 && hi > 0.8;
+    return ng_balanced(lo, hi);
 }
 
 /*
