@@ -143,8 +143,11 @@ check_coarse_arc()
 # mean pressure over the faces in contact, 1%).
 check_compressed_tube_forces()
 {
-    local run="$top/tests/results/compressedTube/compressedTube/run/B-nagata"
-    [ -d "$run/1" ] || { echo "needs the compressedTube check's run"; return 1; }
+    # its own B-nagata run (the compressedTube check's is not assumed: each
+    # check runs alone with -only)
+    cp -r "$top/tutorials/compressedTube" . && ./compressedTube/Allclean
+    ./compressedTube/Allrun -only B-nagata > log.Allrun 2>&1 || { tail -n 20 log.Allrun; return 1; }
+    local run="$PWD/compressedTube/run/B-nagata"
     local dat="$run/postProcessing/contact/0/outer.dat"
     local faces="$run/postProcessing/contact/1/outer_faces.dat"
     foamDictionary -entry boundaryField.outer.contactTraction -value "$run/1/D" \
