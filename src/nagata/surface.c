@@ -73,6 +73,18 @@ static ng_status validate_points(const ng_surface_input *in, long *bad)
     return NG_OK;
 }
 
+int ng_triangle_zero_area(const double a[3], const double b[3],
+                          const double c[3], double zero_area_tol)
+{
+    double ab[3], ac[3], bc[3], n[3];
+    ng_sub(b, a, ab);
+    ng_sub(c, a, ac);
+    ng_sub(c, b, bc);
+    ng_cross(ab, ac, n);
+    double longest2 = fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc)));
+    return !(ng_norm(n) > zero_area_tol*longest2);
+}
+
 static ng_status validate_triangles(const ng_surface_input *in, double area_tol,
                                     long *bad)
 {
@@ -87,17 +99,9 @@ static ng_status validate_triangles(const ng_surface_input *in, double area_tol,
                 return NG_ERR_INDEX;
             }
         }
-        const double *a = in->points + 3*v[0];
-        const double *b = in->points + 3*v[1];
-        const double *c = in->points + 3*v[2];
-        double ab[3], ac[3], bc[3], n[3];
-        ng_sub(b, a, ab);
-        ng_sub(c, a, ac);
-        ng_sub(c, b, bc);
-        ng_cross(ab, ac, n);
-        double longest2 = fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc)));
         if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]
-         || !(ng_norm(n) > area_tol*longest2))
+         || ng_triangle_zero_area(in->points + 3*v[0], in->points + 3*v[1],
+                                  in->points + 3*v[2], area_tol))
         {
             *bad = (long)t;
             return NG_ERR_ZERO_AREA;

@@ -7,10 +7,13 @@
 #include "triSurface.H"
 #include "nagataStlReader.H"
 #include "OSspecific.H"
+#include "HashSet.H"
 
-#include <cstring>
-#include <fstream>
-#include <iterator>
+#include <algorithm>
+
+
+
+
 #include <strings.h>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -169,6 +172,91 @@ const Foam::nagataRigidSurface& Foam::nagataRigidSurface::New
 }
 
 
+// CAD exports hold zero-area triangles (slivers collapsed to a line) and
+// exact duplicates; neither changes the surface, so they are dropped, with
+// one warning giving the count and the first few, and the points no
+// triangle uses any more go with them.
+static Foam::triSurface withoutDegenerate
+(
+    const Foam::triSurface& tri,
+    const Foam::fileName& file
+)
+{
+    using namespace Foam;
+    const double tol = ng_surface_config_default().zero_area_tol;
+    const pointField& pts = tri.points();
+    DynamicList<label> zeroArea, duplicate, kept;
+    HashSet<FixedList<label, 3>, FixedList<label, 3>::Hash<>> seen;
+    forAll(tri, t)
+    {
+        const labelledTri& f = tri[t];
+        FixedList<label, 3> key({f[0], f[1], f[2]});
+        std::sort(key.begin(), key.end());
+        if
+        (
+            key[0] == key[1] || key[1] == key[2]
+         || ng_triangle_zero_area
+            (
+                pts[f[0]].cdata(), pts[f[1]].cdata(), pts[f[2]].cdata(), tol
+            )
+        )
+        {
+            zeroArea.append(t);
+        }
+        else if (!seen.insert(key))
+        {
+            duplicate.append(t);
+        }
+        else
+        {
+            kept.append(t);
+        }
+    }
+    if (zeroArea.empty() && duplicate.empty())
+    {
+        return tri;
+    }
+    auto firstFew = [](const labelUList& list)
+    {
+        OStringStream os;
+        for (label i = 0; i < min(list.size(), label(5)); ++i)
+        {
+            os << (i ? " " : "") << list[i];
+        }
+        if (list.size() > 5)
+        {
+            os << " ...";
+        }
+        return os.str();
+    };
+    WarningInFunction
+        << "surface file " << file << ": dropped " << zeroArea.size()
+        << " zero-area triangle(s) (" << firstFew(zeroArea).c_str() << ") and "
+        << duplicate.size() << " duplicate triangle(s) ("
+        << firstFew(duplicate).c_str() << "), counting from 0 in the file;"
+        << " later messages count the " << kept.size() << " triangles kept"
+        << endl;
+    labelList newPoint(pts.size(), -1);
+    DynamicList<point> newPoints;
+    List<labelledTri> tris(kept.size());
+    forAll(kept, i)
+    {
+        tris[i] = tri[kept[i]];
+        for (label k = 0; k < 3; ++k)
+        {
+            label& p = newPoint[tris[i][k]];
+            if (p < 0)
+            {
+                p = newPoints.size();
+                newPoints.append(pts[tris[i][k]]);
+            }
+            tris[i][k] = p;
+        }
+    }
+    return triSurface(tris, pointField(newPoints));
+}
+
+
 Foam::triSurface Foam::nagataRigidSurface::readFile
 (
     const fileName& file,
@@ -184,7 +272,7 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
     }
     if (nagataStlReader::isStl(file))
     {
-        return nagataStlReader::read(file, dict);
+        return withoutDegenerate(nagataStlReader::read(file, dict), file);
     }
     // What OpenFOAM v1912's triSurface reads (checked on Debian's build;
     // its own message for others lists no extension at all)
@@ -227,7 +315,7 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
             << "keyword surface: the surface file " << file
             << " holds no triangles" << nl << exit(FatalIOError);
     }
-    return tri;
+    return withoutDegenerate(tri, file);
 }
 
 

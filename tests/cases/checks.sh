@@ -468,8 +468,6 @@ check_bad_surface()
     expect nan.stl "could not be read" "line 4" "nan"
     expect inf.stl "could not be read" "line 4" "inf"
     expect nanBinary.stl "triangle 0" "non-finite coordinate"
-    expect zeroArea.stl "zero-area triangle" "triangle 0 ("
-    expect duplicate.stl "same three points" "triangle 1 (" "repeats triangle 0"
     expect nonManifold.stl "more than two triangles" "triangle 26 (" "meets triangle"
     # a format triSurface does not read: the message lists those it does
     surfaceConvert good.stl good.vtp > log.vtp 2>&1 || return 1
@@ -484,8 +482,9 @@ check_bad_surface()
     foamDictionary -entry boundaryField.outer.surface -set rigidTube.stl 0/D > /dev/null
 
     # repaired orientation, and the same force as the clean surface
+    # repairable: a zero-area and a duplicate triangle dropped with a warning
     local f
-    for f in good reversed
+    for f in good reversed zeroArea duplicate
     do
         cp $f.stl constant/triSurface/rigidTube.stl
         rm -rf 1 postProcessing
@@ -494,6 +493,14 @@ check_bad_surface()
     done
     grep -q "2 of 26 triangles were oriented against their neighbours" log.reversed \
         || { echo "FAIL: no warning about the 2 reversed triangles"; ok=1; }
+    grep -q "dropped 1 zero-area triangle(s) (0) and 0 duplicate" log.zeroArea \
+        || { echo "FAIL: no warning naming zero-area triangle 0"; ok=1; }
+    grep -q "dropped 0 zero-area triangle(s) () and 1 duplicate triangle(s) (1)" log.duplicate \
+        || { echo "FAIL: no warning naming duplicate triangle 1"; ok=1; }
+    paste -d' ' force.good force.duplicate | awk '{
+            printf "duplicate triangle 1 dropped with a warning: force %.10g N, clean surface %.10g N\n", sqrt($19^2 + $20^2), sqrt($2^2 + $3^2)
+            exit !($2 == $19 && $3 == $20) }' || ok=1
+    echo "zeroArea.stl: $(grep -m1 'dropped' log.zeroArea | cut -c1-160)"
     paste -d' ' force.good force.reversed | awk '{
             d = sqrt(($2 - $19)^2 + ($3 - $20)^2); F = sqrt($2^2 + $3^2)
             printf "reversed triangles 1 and 5: flipped with a warning; force %.10g N, clean surface %.10g N (%.1e relative)\n", sqrt($19^2 + $20^2), F, d/F
@@ -507,7 +514,7 @@ check_bad_surface()
     solidDisplacementFoam > log.far 2>&1 || { tail -n 20 log.far; return 1; }
     awk '!/^#/ { printf "surface 5 mm away: force (%g %g %g), %d of %d faces active\n", $2, $3, $4, $13, $14
             exit !($2 == 0 && $3 == 0 && $4 == 0 && $13 == 0) }' postProcessing/contact/0/outer.dat || ok=1
-    [ "$ok" = 0 ] && echo "$n bad surface files, each stopped with a message naming the file and the defect; reversed triangles repaired; a distant surface gives zero force"
+    [ "$ok" = 0 ] && echo "$n bad surface files, each stopped with a message naming the file and the defect; reversed triangles repaired; a zero-area and a duplicate triangle dropped with a warning; a distant surface gives zero force"
     return $ok
 }
 

@@ -130,6 +130,11 @@ typedef struct ng_surface_info
     double bbox_diagonal;
 } ng_surface_info;
 
+/* Whether the triangle (a, b, c) has zero area in the sense of the build:
+ * |(b - a) x (c - a)| <= zero_area_tol (longest edge)^2 (NaN counts as zero). */
+int ng_triangle_zero_area(const double a[3], const double b[3],
+                          const double c[3], double zero_area_tol);
+
 /* Defaults as documented above. */
 ng_surface_config ng_surface_config_default(void);
 
