@@ -391,6 +391,31 @@ ng_surface* Foam::nagataRigidSurface::build
         }
         FatalIOError << nl << exit(FatalIOError);
     }
+    // A feature angle above 90 degrees rounds off edges sharper than a right
+    // angle (a box's 12 edges vanish and its faces bulge): say so, with the
+    // creases a 90-degree setting would keep
+    if (cfg.feature_angle > 90)
+    {
+        ng_surface_config right = cfg;
+        right.feature_angle = 90;
+        ng_surface_info rightInfo;
+        ng_surface* rightSurf = nullptr;
+        if
+        (
+            ng_surface_build(&in, &right, &rightSurf, &rightInfo) == NG_OK
+         && rightInfo.n_crease_edges > info.n_crease_edges
+        )
+        {
+            WarningInFunction
+                << "surface file " << file << ": featureAngle "
+                << cfg.feature_angle << " rounds off "
+                << rightInfo.n_crease_edges - info.n_crease_edges
+                << " edges that featureAngle 90 keeps as creases (their face"
+                << " normals differ by 90 degrees or more); lower featureAngle"
+                << " to keep them sharp" << endl;
+        }
+        ng_surface_destroy(rightSurf);
+    }
     if (info.n_flipped_triangles)
     {
         WarningInFunction

@@ -654,6 +654,33 @@ check_stl_precision()
         }' forces
 }
 
+# featureAngle above 90 (issue 12): a unit box (12 triangles) with
+# featureAngle 120 loses its 12 creases, and the build warns with that count;
+# at the default 60 it keeps them, with no warning.
+check_feature_angle()
+{
+    awk 'BEGIN {
+        split("0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1", p, " ")
+        nf = split("1 3 2 1 4 3 5 6 7 5 7 8 1 2 6 1 6 5 2 3 7 2 7 6 3 4 8 3 8 7 4 1 5 4 5 8", f, " ")
+        print "solid box"
+        for (t = 0; t < nf/3; t++) {
+            print " facet normal 0 0 0\n  outer loop"
+            for (k = 1; k <= 3; k++) { i = f[3*t + k]; printf "   vertex %s %s %s\n", p[3*i - 2], p[3*i - 1], p[3*i] }
+            print "  endloop\n endfacet"
+        }
+        print "endsolid box" }' > box.stl
+    nagataSurface box.stl -featureAngle 120 -output box120 > log.120 2>&1 || { tail -n 20 log.120; return 1; }
+    nagataSurface box.stl -output box60 > log.60 2>&1 || { tail -n 20 log.60; return 1; }
+    local c120 c60
+    c120=$(sed -n 's/.*crease edges *\([0-9]*\).*/\1/p' log.120)
+    c60=$(sed -n 's/.*crease edges *\([0-9]*\).*/\1/p' log.60)
+    echo "box: $c60 creases at featureAngle 60, $c120 at 120; $(grep -o 'featureAngle 120 rounds off [0-9]* edges' log.120)"
+    [ "$c60" = 12 ] && [ "$c120" = 0 ] || { echo "FAIL: crease counts $c60, $c120 (expected 12, 0)"; return 1; }
+    grep -q "featureAngle 120 rounds off 12 edges that featureAngle 90 keeps" log.120 \
+        || { echo "FAIL: no warning at featureAngle 120"; return 1; }
+    ! grep -q "rounds off" log.60 || { echo "FAIL: a warning at featureAngle 60"; return 1; }
+}
+
 # nagataSurface (issue 3): on the 13-facet tube strip of radius 64 mm, the
 # largest flat-to-Nagata distance is the sagitta R(1 - cos(theta/2)) of a
 # facet of theta = 98/13 degrees, to 2% (the Nagata arc is within 1e-6 R of
