@@ -319,6 +319,44 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
 }
 
 
+// A feature angle above 90 degrees rounds off edges sharper than a right
+// angle (a box's 12 edges vanish and its faces bulge): say so, with the
+// creases a 90-degree setting would keep.
+static void warnRoundedCreases
+(
+    const ng_surface_input& in,
+    const ng_surface_config& cfg,
+    const ng_surface_info& info,
+    const Foam::fileName& file
+)
+{
+    using namespace Foam;
+    if (!(cfg.feature_angle > 90))
+    {
+        return;
+    }
+    ng_surface_config right = cfg;
+    right.feature_angle = 90;
+    ng_surface_info rightInfo;
+    ng_surface* rightSurf = nullptr;
+    if
+    (
+        ng_surface_build(&in, &right, &rightSurf, &rightInfo) == NG_OK
+     && rightInfo.n_crease_edges > info.n_crease_edges
+    )
+    {
+        WarningInFunction
+            << "surface file " << file << ": featureAngle "
+            << cfg.feature_angle << " rounds off "
+            << rightInfo.n_crease_edges - info.n_crease_edges
+            << " edges that featureAngle 90 keeps as creases (their face"
+            << " normals differ by 90 degrees or more); lower featureAngle"
+            << " to keep them sharp" << endl;
+    }
+    ng_surface_destroy(rightSurf);
+}
+
+
 ng_surface* Foam::nagataRigidSurface::build
 (
     const triSurface& tri,
@@ -391,31 +429,7 @@ ng_surface* Foam::nagataRigidSurface::build
         }
         FatalIOError << nl << exit(FatalIOError);
     }
-    // A feature angle above 90 degrees rounds off edges sharper than a right
-    // angle (a box's 12 edges vanish and its faces bulge): say so, with the
-    // creases a 90-degree setting would keep
-    if (cfg.feature_angle > 90)
-    {
-        ng_surface_config right = cfg;
-        right.feature_angle = 90;
-        ng_surface_info rightInfo;
-        ng_surface* rightSurf = nullptr;
-        if
-        (
-            ng_surface_build(&in, &right, &rightSurf, &rightInfo) == NG_OK
-         && rightInfo.n_crease_edges > info.n_crease_edges
-        )
-        {
-            WarningInFunction
-                << "surface file " << file << ": featureAngle "
-                << cfg.feature_angle << " rounds off "
-                << rightInfo.n_crease_edges - info.n_crease_edges
-                << " edges that featureAngle 90 keeps as creases (their face"
-                << " normals differ by 90 degrees or more); lower featureAngle"
-                << " to keep them sharp" << endl;
-        }
-        ng_surface_destroy(rightSurf);
-    }
+    warnRoundedCreases(in, cfg, info, file);
     if (info.n_flipped_triangles)
     {
         WarningInFunction

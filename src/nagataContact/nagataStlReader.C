@@ -127,6 +127,31 @@ void syntaxError
 }
 
 
+// The next token of is, a finite number, or a syntax error at line.
+double readNumber
+(
+    std::istringstream& is,
+    const Foam::fileName& file,
+    const Foam::dictionary& dict,
+    const int line,
+    const std::string& context
+)
+{
+    std::string token;
+    if (!(is >> token))
+    {
+        syntaxError(file, dict, line, context + ": a number is missing");
+    }
+    char* end = nullptr;
+    const double x = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != 0 || !std::isfinite(x))
+    {
+        syntaxError(file, dict, line, context + ": '" + token + "' is not a finite number");
+    }
+    return x;
+}
+
+
 // The ASCII grammar, loosely: solid [name] { facet normal x y z outer loop
 // vertex x y z (three times) endloop endfacet } endsolid [name], repeated;
 // each solid a region.
@@ -143,18 +168,7 @@ soup readAscii
     int line = 0, region = -1, inLoop = 0;
     auto number = [&](std::istringstream& is, const std::string& context)
     {
-        std::string token;
-        if (!(is >> token))
-        {
-            syntaxError(file, dict, line, context + ": a number is missing");
-        }
-        char* end = nullptr;
-        const double x = std::strtod(token.c_str(), &end);
-        if (end == token.c_str() || *end != 0 || !std::isfinite(x))
-        {
-            syntaxError(file, dict, line, context + ": '" + token + "' is not a finite number");
-        }
-        return x;
+        return readNumber(is, file, dict, line, context);
     };
     while (std::getline(text, lineText))
     {
