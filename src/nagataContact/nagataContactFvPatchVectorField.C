@@ -82,7 +82,6 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
     (
         rs::readChoice(dict, "evaluateAt", wordList({"faces", "points", "surface"}), 2)
     );
-    featureAngle_ = rs::readScalar(dict, "featureAngle", 60, 0, 180);
     searchRadius_ = dict.found("searchRadius")
       ? rs::readScalar(dict, "searchRadius", 1, 0, great, true)
       : -1;
@@ -176,24 +175,24 @@ void Foam::nagataContactFvPatchVectorField::project
         );
     }
 
+    // The body points in the tool's frame are the deformed face centres
+    // whatever is evaluated, as anchorAtFaces takes them: the surface offsets
+    // are constant within a time step, so the slip is the same, and a
+    // restart needs no offsets to re-anchor
+    const vectorField deformedCf(patch().Cf() + *this);
+    forAll(position, i)
+    {
+        position[i] = motion.invTransformPoint(deformedCf[i]);
+    }
     if (!atPoints)
     {
         gap = g;
         normal = m;
-        // the friction history follows the face centres (anchorAtFaces):
-        // the surface offsets are constant within a time step, so the slip
-        // is the same, and a restart needs no offsets to re-anchor
-        const vectorField deformedCf(patch().Cf() + *this);
-        forAll(position, i)
-        {
-            position[i] = motion.invTransformPoint(deformedCf[i]);
-        }
         return;
     }
 
     // Points to faces by inverse distance (the paper)
     const faceList& faces = patch().patch().localFaces();
-    const vectorField deformedCf(patch().Cf() + *this);
     forAll(faces, facei)
     {
         const face& f = faces[facei];
@@ -208,7 +207,6 @@ void Foam::nagataContactFvPatchVectorField::project
         }
         gap[facei] = gsum/wsum;
         normal[facei] = msum/max(mag(msum), VSMALL);
-        position[facei] = motion.invTransformPoint(deformedCf[facei]);
     }
 }
 
@@ -233,7 +231,12 @@ Foam::nagataContactFvPatchVectorField::surfaceOffsets() const
     {
         body_.reset(new nagataBodySurface(patch()));
     }
-    return body_->offsets(deformedPatchPoints(), featureAngle_);
+    // the body's creases by the tool's featureAngle
+    return body_->offsets
+    (
+        deformedPatchPoints(),
+        ng_surface_get_config(surface().surface())->feature_angle
+    );
 }
 
 
@@ -357,7 +360,6 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     implicit_(true),
     relaxationFactor_(0.5),
     evaluateAt_(evaluation::surface),
-    featureAngle_(60),
     searchRadius_(-1),
     releaseTolerance_(1e-3),
     releaseIterations_(10),
@@ -466,7 +468,6 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     implicit_(ptf.implicit_),
     relaxationFactor_(ptf.relaxationFactor_),
     evaluateAt_(ptf.evaluateAt_),
-    featureAngle_(ptf.featureAngle_),
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
@@ -514,7 +515,6 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     implicit_(ptf.implicit_),
     relaxationFactor_(ptf.relaxationFactor_),
     evaluateAt_(ptf.evaluateAt_),
-    featureAngle_(ptf.featureAngle_),
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),
@@ -559,7 +559,6 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     implicit_(ptf.implicit_),
     relaxationFactor_(ptf.relaxationFactor_),
     evaluateAt_(ptf.evaluateAt_),
-    featureAngle_(ptf.featureAngle_),
     searchRadius_(ptf.searchRadius_),
     releaseTolerance_(ptf.releaseTolerance_),
     releaseIterations_(ptf.releaseIterations_),

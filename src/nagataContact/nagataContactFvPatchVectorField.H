@@ -178,7 +178,6 @@ private:
         //- Where the gap is measured on the body
         enum class evaluation { faces, points, surface };
         evaluation evaluateAt_;
-        scalar featureAngle_;
         scalar searchRadius_;           // < 0: automatic
         scalar releaseTolerance_;
         label releaseIterations_;
