@@ -17,8 +17,8 @@ Usage
 
     \table
         Option          | Description                         | Default
-        -surfaceModel   | nagata or flat                      | nagata
-        -pointNormals   | angle, equal, area, max or fit      | angle
+        -surfaceModel   | nagata, flat or arc                 | nagata
+        -pointNormals   | jet, angle, equal, area, max or fit | jet
         -featureAngle   | creases are sharper [deg]           | 60
         -flipNormals    | reverse the normals                 | off
         -refine         | subdivisions per triangle edge      | 4
@@ -45,8 +45,8 @@ int main(int argc, char *argv[])
     argList::noParallel();
     argList::noFunctionObjects();
     argList::addArgument("surfaceFile");
-    argList::addOption("surfaceModel", "word", "nagata (default) or flat");
-    argList::addOption("pointNormals", "word", "angle (default), equal, area, max or fit");
+    argList::addOption("surfaceModel", "word", "nagata (default), flat or arc");
+    argList::addOption("pointNormals", "word", "jet (default), angle, equal, area, max or fit");
     argList::addOption("featureAngle", "deg", "crease angle (default 60)");
     argList::addBoolOption("flipNormals", "reverse the side the gap is positive on");
     argList::addOption("refine", "n", "subdivisions per triangle edge (default 4)");
@@ -112,7 +112,7 @@ int main(int argc, char *argv[])
         << " (feature angle " << cfg.feature_angle << " deg)" << nl
         << "    guarded edges  " << info.n_guarded_edges << nl
         << "    mean edge      " << info.mean_edge_length << nl
-        << "    flat to " << (cfg.model == NG_MODEL_FLAT ? "flat" : "Nagata")
+        << "    flat to " << nagataRigidSurface::modelNames()[cfg.model]
         << " distance: max " << maxDist << ", mean " << sumDist/max(nSamples, 1)
         << " (" << maxDist/max(info.mean_edge_length, VSMALL)
         << " mean edges)" << nl;

@@ -159,18 +159,8 @@ int ng_patch_may_touch(const ng_surface *s, ng_index t, const double p[3],
     {
         return 0;
     }
-    const ng_index *v = s->tris + 3*t;
-    double cp[6][3];
-    for (int k = 0; k < 3; ++k)
-    {
-        const double *a = s->points + 3*v[k], *b = s->points + 3*v[(k + 1)%3];
-        const double *c = s->edge_c + 3*s->tri_edges[3*t + k];
-        memcpy(cp[k], a, sizeof cp[k]);
-        for (int i = 0; i < 3; ++i)
-        {
-            cp[3 + k][i] = 0.5*(a[i] + b[i]) - 0.5*c[i];
-        }
-    }
+    double cp[10][3];
+    int n_cp = ng_patch_net(s, t, cp);
     double axes[4][3];
     const double *n = s->flat_normal + 3*t;
     memcpy(axes[0], n, sizeof axes[0]);
@@ -184,7 +174,7 @@ int ng_patch_may_touch(const ng_surface *s, ng_index t, const double p[3],
     for (int a = 0; a < 4; ++a)
     {
         double lo = HUGE_VAL, hi = -HUGE_VAL;
-        for (int k = 0; k < 6; ++k)
+        for (int k = 0; k < n_cp; ++k)
         {
             double x = ng_dot(cp[k], axes[a]);
             lo = fmin(lo, x);

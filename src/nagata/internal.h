@@ -45,7 +45,14 @@ struct ng_surface
     double *edge_c;           /* 3 per edge: Nagata coefficient (0 when flat) */
     unsigned char *point_on_boundary;
 
-    double *coeff;            /* 18 per triangle: c00 c10 c01 c11 c20 c02 */
+    double *coeff;            /* coeff_stride per triangle: c00 c10 c01 c11 c20
+                                 c02 (x = sum c_ij eta^i zeta^j), then c30 c21
+                                 c12 c03 in the arc model */
+    size_t coeff_stride;      /* 18, or 30 in the arc model */
+    double *edge_h;           /* arc model, 6 per edge: the Bezier handles at
+                                 the edge's lower and higher point index */
+    double *net;              /* arc model, 30 per triangle: the cubic net
+                                 (ng_arc_net order) */
     double *flat_normal;      /* 3 per triangle, unit, flip applied */
     double *boxes;            /* 6 per triangle: control-net box lo, hi */
     double *size;             /* 1 per triangle: longest edge */
@@ -167,6 +174,10 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied,
 
 /* patch.c: edge coefficients, patch polynomials, boxes. */
 void ng_build_patches(ng_surface *s);
+
+/* The control net of patch t: 6 points (quadratic) or 10 (arc); returns
+ * the count. */
+int ng_patch_net(const ng_surface *s, ng_index t, double cp[10][3]);
 
 /* bvh.c */
 ng_status ng_bvh_build(ng_surface *s);

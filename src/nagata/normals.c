@@ -309,6 +309,292 @@ static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
     }
 }
 
+/* ---- osculating jets ---- */
+
+
+#define NG_JET_MAX_POINTS 96
+#define NG_JET_MAX_TERMS 14
+#define NG_JET_RINGS 3          /* rings of neighbours gathered */
+#define NG_JET_MAX_ELEVATION 0.4226 /* sin 25 deg: the steepest chord used */
+
+/* Number of monomials u^i w^j with 1 <= i + j <= degree. */
+static int jet_terms(int degree)
+{
+    return (degree + 1)*(degree + 2)/2 - 1;
+}
+
+/*
+ * Weighted least squares min |W^(1/2) (A x - b)| by Householder QR (Golub
+ * and Van Loan 5.3); A is m x n row-major (overwritten), m >= n.  Returns 0
+ * when a diagonal of R falls below 1e-8 of the largest: the monomials are
+ * then nearly dependent on these points and the degree is too high.
+ */
+static int least_squares(double *A, double *b, int m, int n, double *x)
+{
+    double rmax = 0;
+    for (int k = 0; k < n; ++k)
+    {
+        double norm = 0;
+        for (int i = k; i < m; ++i)
+        {
+            norm += A[i*n + k]*A[i*n + k];
+        }
+        norm = sqrt(norm);
+        if (!(norm > 0))
+        {
+            return 0;
+        }
+        double alpha = A[k*n + k] > 0 ? -norm : norm;
+        A[k*n + k] -= alpha;              /* v = a_k - alpha e_k, in place */
+        double vv = 0;
+        for (int i = k; i < m; ++i)
+        {
+            vv += A[i*n + k]*A[i*n + k];
+        }
+        for (int j = k + 1; j < n; ++j)
+        {
+            double f = 0;
+            for (int i = k; i < m; ++i) f += A[i*n + k]*A[i*n + j];
+            f *= 2/vv;
+            for (int i = k; i < m; ++i) A[i*n + j] -= f*A[i*n + k];
+        }
+        double f = 0;
+        for (int i = k; i < m; ++i) f += A[i*n + k]*b[i];
+        f *= 2/vv;
+        for (int i = k; i < m; ++i) b[i] -= f*A[i*n + k];
+        A[k*n + k] = alpha;               /* R's diagonal */
+        rmax = fmax(rmax, fabs(alpha));
+    }
+    for (int k = 0; k < n; ++k)
+    {
+        if (!(fabs(A[k*n + k]) > 1e-8*rmax))
+        {
+            return 0;
+        }
+    }
+    for (int r = n - 1; r >= 0; --r)
+    {
+        double sum = b[r];
+        for (int j = r + 1; j < n; ++j) sum -= A[r*n + j]*x[j];
+        x[r] = sum/A[r*n + r];
+    }
+    return 1;
+}
+
+/*
+ * The points of the smooth side of a corner group out to `rings` rings:
+ * starting from the group's triangles, every point of a triangle in the set
+ * adds the triangles of its own group that holds one of them, so a ring
+ * never crosses a crease.  mark[t] == stamp flags triangles in the set;
+ * pts[0] is v.  Returns the number of points (at most NG_JET_MAX_POINTS).
+ */
+static int jet_neighbourhood(const ng_surface *s, const size_t *start,
+                             const size_t *entries, const ng_index *group,
+                             size_t v, ng_index root, int rings,
+                             size_t *mark, size_t stamp, ng_index *pts)
+{
+    int n = 1, done = 0;
+    pts[0] = (ng_index)v;
+    for (size_t i = start[v]; i < start[v + 1]; ++i)
+    {
+        if (group[i] == root)
+        {
+            mark[entries[i]/3] = stamp;
+        }
+    }
+    for (int ring = 1; ring <= rings; ++ring)
+    {
+        int end = n;
+        /* the points of the set's triangles, seen from the points so far */
+        for (int p = done; p < end; ++p)
+        {
+            size_t q = (size_t)pts[p];
+            for (size_t i = start[q]; i < start[q + 1]; ++i)
+            {
+                size_t t = entries[i]/3;
+                if (mark[t] != stamp)
+                {
+                    continue;
+                }
+                for (int k = 0; k < 3; ++k)
+                {
+                    ng_index r = s->tris[3*t + k];
+                    int seen = 0;
+                    for (int j = 0; j < n && !seen; ++j) seen = pts[j] == r;
+                    if (!seen && n < NG_JET_MAX_POINTS) pts[n++] = r;
+                }
+            }
+        }
+        done = end;
+        if (ring == rings)
+        {
+            break;
+        }
+        /* grow the set by the groups of the new points that touch it */
+        for (int p = done; p < n; ++p)
+        {
+            size_t q = (size_t)pts[p];
+            for (size_t i = start[q]; i < start[q + 1]; ++i)
+            {
+                if (mark[entries[i]/3] != stamp)
+                {
+                    continue;
+                }
+                for (size_t j = start[q]; j < start[q + 1]; ++j)
+                {
+                    if (group[j] == group[i] && mark[entries[j]/3] != stamp)
+                    {
+                        mark[entries[j]/3] = stamp + 1; /* join after this pass */
+                    }
+                }
+            }
+            for (size_t i = start[q]; i < start[q + 1]; ++i)
+            {
+                if (mark[entries[i]/3] == stamp + 1) mark[entries[i]/3] = stamp;
+            }
+        }
+    }
+    return n;
+}
+
+/*
+ * Normal of the osculating jet (Cazals and Pouget, CAGD 22:121, 2005): in
+ * the frame (t1, t2, n) of the current normal n at v, the neighbours' heights
+ * h over their tangent coordinates (u, w), all divided by their mean
+ * distance rho, are fitted in weighted least squares by the polynomial
+ *     h = sum_{1 <= i+j <= D} a_ij u^i w^j      (through v itself),
+ * and the fitted surface's normal at v is (-a_10, -a_01, 1).  A degree-D
+ * jet gives the normal to O(h^D) on any triangulation, where a weighted mean
+ * of face normals is O(h) on irregular ones.
+ *   Choices, measured on cylinders and spheres with points moved by 0.3 of
+ * the spacing (tests/core/test_normals.c): three rings of neighbours, weights
+ * 1/|q - v|^4, and only chords within 25 degrees of the tangent plane (a
+ * height function over a wider cone is steep, and on coarse meshes the far
+ * rings spoil the fit: 10 degrees of error at 30-degree facets without the
+ * cut, 2.5 with it).  D is 4 when the points are at least 1.5 times the
+ * terms, else lower; a rank-deficient fit drops a degree, and below degree 2
+ * n is kept.  Refitted once in the frame of the first fit.  A fit tilting n
+ * by more than 30 degrees is not trusted: n is kept.
+ */
+static void jet_normal(const ng_surface *s, const ng_index *pts, int n_pts,
+                       double n[3])
+{
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        const double *p0 = s->points + 3*pts[0];
+        double t1[3], t2[3], rho = 0;
+        double uwh[NG_JET_MAX_POINTS][3];
+        int m = 0;
+        ng_tangent_basis(n, t1, t2);
+        for (int j = 1; j < n_pts; ++j)
+        {
+            double d[3];
+            ng_sub(s->points + 3*pts[j], p0, d);
+            double len = ng_norm(d), h = ng_dot(d, n);
+            if (fabs(h) > NG_JET_MAX_ELEVATION*len)
+            {
+                continue;
+            }
+            uwh[m][0] = ng_dot(d, t1);
+            uwh[m][1] = ng_dot(d, t2);
+            uwh[m][2] = h;
+            rho += len;
+            ++m;
+        }
+        if (m == 0)
+        {
+            return;
+        }
+        rho /= m;
+        int degree = 4;
+        while (degree >= 2 && 2*m < 3*jet_terms(degree))
+        {
+            --degree;
+        }
+        int solved = 0;
+        double x[NG_JET_MAX_TERMS];
+        for (; degree >= 2 && !solved; --degree)
+        {
+            int nt = jet_terms(degree);
+            double A[NG_JET_MAX_POINTS*NG_JET_MAX_TERMS], b[NG_JET_MAX_POINTS];
+            for (int j = 0; j < m; ++j)
+            {
+                double u = uwh[j][0]/rho, w = uwh[j][1]/rho, h = uwh[j][2]/rho;
+                double sw = 1/(u*u + w*w + h*h); /* squared: 1/|q - v|^4 */
+                double *row = A + j*nt;
+                int c = 0;
+                for (int k = 1; k <= degree; ++k)
+                {
+                    for (int i = 0; i <= k; ++i)
+                    {
+                        row[c++] = sw*pow(u, k - i)*pow(w, i);
+                    }
+                }
+                b[j] = sw*h;
+            }
+            solved = least_squares(A, b, m, nt, x);
+        }
+        if (!solved)
+        {
+            return;
+        }
+        double fitted[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            fitted[i] = n[i] - x[0]*t1[i] - x[1]*t2[i];
+        }
+        if (!(ng_normalise(fitted) > 0) || ng_dot(fitted, n) < 0.866)
+        {
+            return;
+        }
+        memcpy(n, fitted, sizeof fitted);
+    }
+}
+
+/* Replace every group normal by its jet normal (from the weighted ones). */
+static ng_status jet_normals(ng_surface *s, const size_t *start,
+                             const size_t *entries, const ng_index *group)
+{
+    size_t *mark = calloc(s->n_tris, sizeof *mark);
+    double *jet = malloc(3*3*s->n_tris*sizeof *jet);
+    if (!mark || !jet)
+    {
+        free(mark);
+        free(jet);
+        return NG_ERR_NOMEM;
+    }
+    memcpy(jet, s->corner_normals, 3*3*s->n_tris*sizeof *jet);
+    size_t stamp = 1;
+    ng_index pts[NG_JET_MAX_POINTS];
+    for (size_t v = 0; v < s->n_points; ++v)
+    {
+        for (size_t i = start[v]; i < start[v + 1]; ++i)
+        {
+            if (group[i] != (ng_index)(i - start[v]))
+            {
+                continue; /* one fit per group: its root entry */
+            }
+            int n_pts = jet_neighbourhood(s, start, entries, group, v, group[i],
+                                          NG_JET_RINGS, mark, stamp, pts);
+            stamp += 2;
+            double n[3];
+            memcpy(n, s->corner_normals + 3*entries[i], sizeof n);
+            jet_normal(s, pts, n_pts, n);
+            for (size_t j = start[v]; j < start[v + 1]; ++j)
+            {
+                if (group[j] == group[i])
+                {
+                    memcpy(jet + 3*entries[j], n, sizeof n);
+                }
+            }
+        }
+    }
+    memcpy(s->corner_normals, jet, 3*3*s->n_tris*sizeof *jet);
+    free(mark);
+    free(jet);
+    return NG_OK;
+}
+
 ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *bad)
 {
     size_t nt = s->n_tris, np = s->n_points, nh = 3*nt;
@@ -437,7 +723,7 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *b
                 {
                     w = fn[4*t + 3];
                 }
-                else if (cfg->normals == NG_NORMALS_MAX)
+                else if (cfg->normals == NG_NORMALS_MAX || cfg->normals == NG_NORMALS_JET)
                 {
                     w = max_weight(s, t, k);
                 }
@@ -460,6 +746,14 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied, long *b
         }
     }
 
+    if (cfg->normals == NG_NORMALS_JET)
+    {
+        st = jet_normals(s, start, entries, group);
+        if (st != NG_OK)
+        {
+            goto done;
+        }
+    }
     if (cfg->boundary == NG_BOUNDARY_EXTRAPOLATE)
     {
         scratch = malloc(nh*3*sizeof *scratch);

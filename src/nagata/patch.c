@@ -1,6 +1,7 @@
 /*
- * patch.c - Nagata edge coefficients (with their guard), patch polynomials,
- * patch evaluation and control-net boxes.
+ * patch.c - Nagata edge coefficients (with their guard), the arc model's
+ * cubic edges and nets, patch polynomials, patch evaluation and control-net
+ * boxes.
  */
 #include <string.h>
 
@@ -118,6 +119,158 @@ static int crease_tangent_coeff(const double d[3], const double t0in[3],
     return guard_coeff(c, d, g01, cfg);
 }
 
+/*
+ * Tangent of the arc model's edge at an end with normal n, the other end's
+ * normal m: the chord d in n's tangent plane, its part along the bending
+ * direction b (where m tilts to) lengthened by psi/sin(psi), psi the angle
+ * between n and m.  On a circle that is the arc's tangent; on a helix about
+ * a cylinder (a diagonal edge of a cylinder's triangulation) the chord's
+ * projection bends too little, R sin(psi) for the arc length R psi across,
+ * and the correction makes it the helix's tangent.
+ */
+static double arc_tangent(const double d[3], const double n[3], const double m[3],
+                          double t[3])
+{
+    ng_axpy(d, -ng_dot(d, n), n, t);
+    double b[3];
+    ng_axpy(m, -ng_dot(m, n), n, b);
+    double sin_psi = ng_normalise(b);
+    if (sin_psi > 1e-8)
+    {
+        double psi = atan2(sin_psi, ng_dot(n, m)), along = ng_dot(t, b);
+        ng_axpy(t, along*(psi/sin_psi - 1), b, t);
+    }
+    return ng_normalise(t);
+}
+
+ng_edge_guard ng_arc_handles(const double x0[3], const double x1[3],
+                             const double n0[3], const double n1[3],
+                             double h0[3], double h1[3])
+{
+    double d[3], t0[3], t1[3];
+    ng_sub(x1, x0, d);
+    double len = ng_norm(d);
+    arc_tangent(d, n0, n1, t0);
+    arc_tangent(d, n1, n0, t1);
+    double c0 = ng_dot(t0, d)/len, c1 = ng_dot(t1, d)/len;
+    if (!(c0 > 0.5) || !(c1 > 0.5))
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            h0[i] = d[i]/3;
+            h1[i] = -d[i]/3;
+        }
+        return len > 0 ? NG_EDGE_LIMITED : NG_EDGE_EXACT;
+    }
+    double half = 0.5*(acos(fmin(1, c0)) + acos(fmin(1, c1)));
+    double k = 2*len/(3*(1 + cos(half)));    /* |d|/(3 cos^2(theta/4)) */
+    for (int i = 0; i < 3; ++i)
+    {
+        h0[i] = k*t0[i];
+        h1[i] = -k*t1[i];
+    }
+    return NG_EDGE_EXACT;
+}
+
+/*
+ * Arc-model crease edge along the crease tangents t0, t1 (n_left x n_right
+ * at each end, either sign): handles along them, oriented along d, with the
+ * arc length rule of ng_arc_handles for the angle they span; straight when a
+ * tangent is undefined or steeper than 60 degrees to the chord.
+ */
+static int crease_tangent_handles(const double d[3], const double t0in[3],
+                                  const double t1in[3], double h0[3], double h1[3])
+{
+    double t0[3], t1[3], len = ng_norm(d);
+    memcpy(t0, t0in, sizeof t0);
+    memcpy(t1, t1in, sizeof t1);
+    double c0 = ng_normalise(t0) > 1e-8 ? ng_dot(t0, d)/len : 0;
+    double c1 = ng_normalise(t1) > 1e-8 ? ng_dot(t1, d)/len : 0;
+    if (!(fabs(c0) > 0.5) || !(fabs(c1) > 0.5))
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            h0[i] = d[i]/3;
+            h1[i] = -d[i]/3;
+        }
+        return 1;
+    }
+    double half = 0.5*(acos(fmin(1, fabs(c0))) + acos(fmin(1, fabs(c1))));
+    double k = 2*len/(3*(1 + cos(half)));
+    for (int i = 0; i < 3; ++i)
+    {
+        h0[i] = (c0 > 0 ? k : -k)*t0[i];
+        h1[i] = (c1 > 0 ? -k : k)*t1[i];
+    }
+    return 0;
+}
+
+/* The crease tangents n x n_other at both ends of side k of triangle t. */
+static void crease_tangents(const ng_surface *s, size_t t, int k, double t0[3],
+                            double t1[3])
+{
+    size_t h = 3*t + k;
+    int kb = (k + 1)%3;
+    ng_index u = s->neighbours[h];
+    int ka = 0;
+    while (ka < 3 && s->tris[3*u + ka] != s->tris[h])
+    {
+        ++ka;
+    }
+    int kub = 0;
+    while (kub < 3 && s->tris[3*u + kub] != s->tris[3*t + kb])
+    {
+        ++kub;
+    }
+    ng_cross(s->corner_normals + 3*h, s->corner_normals + 9*u + 3*ka, t0);
+    ng_cross(s->corner_normals + 9*t + 3*kb, s->corner_normals + 9*u + 3*kub, t1);
+}
+
+/* Arc-model handles of the edge on side k of triangle t, stored from the
+ * edge's lower point index. */
+static void arc_handles_of_side(ng_surface *s, size_t t, int k)
+{
+    size_t h = 3*t + k;
+    ng_index e = s->tri_edges[h];
+    int kb = (k + 1)%3;
+    ng_index a = s->tris[h], b = s->tris[3*t + kb];
+    const double *x0 = s->points + 3*a, *x1 = s->points + 3*b;
+    double h0[3], h1[3], d[3];
+    int guarded = 0;
+    ng_sub(x1, x0, d);
+    s->edge_c[3*e] = s->edge_c[3*e + 1] = s->edge_c[3*e + 2] = 0;
+    if (s->edge_flags[e] & NG_EDGE_CREASE)
+    {
+        if (s->config.crease_edges == NG_CREASE_TANGENT)
+        {
+            double t0[3], t1[3];
+            crease_tangents(s, t, k, t0, t1);
+            guarded = crease_tangent_handles(d, t0, t1, h0, h1);
+        }
+        else
+        {
+            for (int i = 0; i < 3; ++i)
+            {
+                h0[i] = d[i]/3;
+                h1[i] = -d[i]/3;
+            }
+        }
+    }
+    else
+    {
+        guarded = ng_arc_handles(x0, x1, s->corner_normals + 3*h,
+                                 s->corner_normals + 9*t + 3*kb, h0, h1)
+                  == NG_EDGE_LIMITED;
+    }
+    if (guarded)
+    {
+        s->edge_flags[e] |= NG_EDGE_GUARDED;
+    }
+    int lower_first = a < b;
+    memcpy(s->edge_h + 6*e + (lower_first ? 0 : 3), h0, sizeof h0);
+    memcpy(s->edge_h + 6*e + (lower_first ? 3 : 0), h1, sizeof h1);
+}
+
 /* Coefficient of the edge on side k of triangle t. */
 static void edge_coeff_of_side(ng_surface *s, size_t t, int k)
 {
@@ -140,21 +293,8 @@ static void edge_coeff_of_side(ng_surface *s, size_t t, int k)
         c[0] = c[1] = c[2] = 0;
         if (s->config.crease_edges == NG_CREASE_TANGENT)
         {
-            /* the other side's corner normals at the same two points */
-            ng_index u = s->neighbours[h];
-            int ka = 0;
-            while (ka < 3 && s->tris[3*u + ka] != s->tris[h])
-            {
-                ++ka;
-            }
-            int kub = 0;
-            while (kub < 3 && s->tris[3*u + kub] != s->tris[3*t + kb])
-            {
-                ++kub;
-            }
             double t0[3], t1[3], d[3];
-            ng_cross(n0, s->corner_normals + 9*u + 3*ka, t0);
-            ng_cross(n1, s->corner_normals + 9*u + 3*kub, t1);
+            crease_tangents(s, t, k, t0, t1);
             ng_sub(x1, x0, d);
             if (crease_tangent_coeff(d, t0, t1, &s->config, c))
             {
@@ -169,6 +309,91 @@ static void edge_coeff_of_side(ng_surface *s, size_t t, int k)
     }
 }
 
+/*
+ * The arc model's cubic Bezier triangle over barycentric (b1, b2, b3) =
+ * (1 - eta, eta - zeta, zeta) of (x00, x10, x11):
+ *     x = sum_{i+j+k=3} 3!/(i! j! k!) b1^i b2^j b3^k P_ijk.
+ * Net order: P300 P030 P003 (the vertices), then per side k the two edge
+ * points next to its first and its second point (P210 P120, P021 P012,
+ * P102 P201), then P111.  The centre point is that of PN triangles (Vlachos
+ * et al. 2001): P111 = E + (E - V)/2, E the mean of the six edge points and
+ * V of the vertices, which keeps quadratic precision.
+ */
+static void arc_net(const ng_surface *s, size_t t, double net[30])
+{
+    for (int k = 0; k < 3; ++k)
+    {
+        ng_index a = s->tris[3*t + k], b = s->tris[3*t + (k + 1)%3];
+        const double *h = s->edge_h + 6*s->tri_edges[3*t + k];
+        const double *ha = h + (a < b ? 0 : 3), *hb = h + (a < b ? 3 : 0);
+        memcpy(net + 3*k, s->points + 3*a, 3*sizeof *net);
+        ng_axpy(s->points + 3*a, 1, ha, net + 9 + 6*k);
+        ng_axpy(s->points + 3*b, 1, hb, net + 12 + 6*k);
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+        double e = 0, v = 0;
+        for (int k = 0; k < 6; ++k) e += net[9 + 3*k + i]/6;
+        for (int k = 0; k < 3; ++k) v += net[3*k + i]/3;
+        net[27 + i] = e + 0.5*(e - v);
+    }
+}
+
+/* Polynomials in (eta, zeta) up to total degree 3: p[a][b] of eta^a zeta^b. */
+typedef double ng_poly3[4][4];
+
+static void poly_mul(ng_poly3 a, ng_poly3 b, ng_poly3 out)
+{
+    ng_poly3 r = {{0}};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; i + j < 4; ++j)
+            for (int k = 0; i + k < 4; ++k)
+                for (int l = 0; j + l < 4 && i + j + k + l < 4; ++l)
+                    r[i + k][j + l] += a[i][j]*b[k][l];
+    memcpy(out, r, sizeof r);
+}
+
+/* Monomial coefficients (coeff layout) of the cubic net. */
+static void arc_monomials(const double net[30], double *q)
+{
+    /* powers 0..3 of b1 = 1 - eta, b2 = eta - zeta, b3 = zeta */
+    ng_poly3 pw[3][4] = {{{{0}}}};
+    ng_poly3 base[3] = {{{1, 0}, {-1, 0}}, {{0, -1}, {1, 0}}, {{0, 1}, {0, 0}}};
+    for (int v = 0; v < 3; ++v)
+    {
+        pw[v][0][0][0] = 1;
+        for (int e = 1; e < 4; ++e)
+        {
+            poly_mul(pw[v][e - 1], base[v], pw[v][e]);
+        }
+    }
+    static const int fact[4] = {1, 1, 2, 6};
+    /* exponents of (b1, b2, b3) per net entry; side 2 runs x11 -> x00, so
+     * its first edge point is the one next to x11 (P102) */
+    static const int order[10][3] = {{3, 0, 0}, {0, 3, 0}, {0, 0, 3},
+                                     {2, 1, 0}, {1, 2, 0}, {0, 2, 1},
+                                     {0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {1, 1, 1}};
+    static const int slot[10][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0},
+                                    {0, 2}, {3, 0}, {2, 1}, {1, 2}, {0, 3}};
+    memset(q, 0, 30*sizeof *q);
+    for (int c = 0; c < 10; ++c)
+    {
+        const int *e = order[c];
+        ng_poly3 m;
+        poly_mul(pw[0][e[0]], pw[1][e[1]], m);
+        poly_mul(m, pw[2][e[2]], m);
+        double f = 6.0/(fact[e[0]]*fact[e[1]]*fact[e[2]]);
+        for (int s2 = 0; s2 < 10; ++s2)
+        {
+            double w = f*m[slot[s2][0]][slot[s2][1]];
+            for (int i = 0; i < 3; ++i)
+            {
+                q[3*s2 + i] += w*net[3*c + i];
+            }
+        }
+    }
+}
+
 void ng_build_patches(ng_surface *s)
 {
     size_t nt = s->n_tris;
@@ -180,7 +405,14 @@ void ng_build_patches(ng_surface *s)
             ng_index e = s->tri_edges[3*t + k];
             if (!(done[e] & 0x80))
             {
-                edge_coeff_of_side(s, t, k);
+                if (s->config.model == NG_MODEL_ARC)
+                {
+                    arc_handles_of_side(s, t, k);
+                }
+                else
+                {
+                    edge_coeff_of_side(s, t, k);
+                }
                 done[e] |= 0x80;
             }
         }
@@ -199,15 +431,23 @@ void ng_build_patches(ng_surface *s)
         const double *c1 = s->edge_c + 3*s->tri_edges[3*t + 0];
         const double *c2 = s->edge_c + 3*s->tri_edges[3*t + 1];
         const double *c3 = s->edge_c + 3*s->tri_edges[3*t + 2];
-        double *q = s->coeff + 18*t;
-        for (int i = 0; i < 3; ++i)
+        double *q = s->coeff + s->coeff_stride*t;
+        if (s->config.model == NG_MODEL_ARC)
         {
-            q[0 + i] = x00[i];                                  /* c00 */
-            q[3 + i] = x10[i] - x00[i] - c1[i];                 /* c10 */
-            q[6 + i] = x11[i] - x10[i] + c1[i] - c3[i];         /* c01 */
-            q[9 + i] = c3[i] - c1[i] - c2[i];                   /* c11 */
-            q[12 + i] = c1[i];                                  /* c20 */
-            q[15 + i] = c2[i];                                  /* c02 */
+            arc_net(s, t, s->net + 30*t);
+            arc_monomials(s->net + 30*t, q);
+        }
+        else
+        {
+            for (int i = 0; i < 3; ++i)
+            {
+                q[0 + i] = x00[i];                              /* c00 */
+                q[3 + i] = x10[i] - x00[i] - c1[i];             /* c10 */
+                q[6 + i] = x11[i] - x10[i] + c1[i] - c3[i];     /* c01 */
+                q[9 + i] = c3[i] - c1[i] - c2[i];               /* c11 */
+                q[12 + i] = c1[i];                              /* c20 */
+                q[15 + i] = c2[i];                              /* c02 */
+            }
         }
 
         double ab[3], ac[3], bc[3], *n = s->flat_normal + 3*t;
@@ -222,38 +462,64 @@ void ng_build_patches(ng_surface *s)
         }
         s->size[t] = sqrt(fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc))));
 
-        double *lo = s->boxes + 6*t, *hi = lo + 3;
-        const double *cs[3] = {c1, c2, c3};
-        const double *xs[3] = {x00, x10, x11};
+        double *lo = s->boxes + 6*t, *hi = lo + 3, cp[10][3];
+        int n_cp = ng_patch_net(s, (ng_index)t, cp);
         for (int i = 0; i < 3; ++i)
         {
-            lo[i] = fmin(x00[i], fmin(x10[i], x11[i]));
-            hi[i] = fmax(x00[i], fmax(x10[i], x11[i]));
-            for (int k = 0; k < 3; ++k)
+            lo[i] = hi[i] = cp[0][i];
+            for (int k = 1; k < n_cp; ++k)
             {
-                double cp = 0.5*(xs[k][i] + xs[(k + 1)%3][i]) - 0.5*cs[k][i];
-                lo[i] = fmin(lo[i], cp);
-                hi[i] = fmax(hi[i], cp);
+                lo[i] = fmin(lo[i], cp[k][i]);
+                hi[i] = fmax(hi[i], cp[k][i]);
             }
         }
     }
 }
 
+int ng_patch_net(const ng_surface *s, ng_index t, double cp[10][3])
+{
+    if (s->net)
+    {
+        memcpy(cp, s->net + 30*(size_t)t, 30*sizeof **cp);
+        return 10;
+    }
+    const ng_index *v = s->tris + 3*t;
+    for (int k = 0; k < 3; ++k)
+    {
+        const double *a = s->points + 3*v[k], *b = s->points + 3*v[(k + 1)%3];
+        const double *c = s->edge_c + 3*s->tri_edges[3*t + k];
+        memcpy(cp[k], a, sizeof cp[k]);
+        for (int i = 0; i < 3; ++i)
+        {
+            cp[3 + k][i] = 0.5*(a[i] + b[i]) - 0.5*c[i];
+        }
+    }
+    return 6;
+}
+
 void ng_patch_point(const ng_surface *s, ng_index t, double eta, double zeta,
                     double x[3])
 {
-    const double *q = s->coeff + 18*t;
+    const double *q = s->coeff + s->coeff_stride*t;
     for (int i = 0; i < 3; ++i)
     {
         x[i] = q[i] + eta*(q[3 + i] + eta*q[12 + i] + zeta*q[9 + i])
              + zeta*(q[6 + i] + zeta*q[15 + i]);
+    }
+    if (s->coeff_stride == 30)
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            x[i] += eta*eta*(eta*q[18 + i] + zeta*q[21 + i])
+                  + zeta*zeta*(eta*q[24 + i] + zeta*q[27 + i]);
+        }
     }
 }
 
 void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
                        ng_patch_eval *out)
 {
-    const double *q = s->coeff + 18*t;
+    const double *q = s->coeff + s->coeff_stride*t;
     ng_patch_point(s, t, eta, zeta, out->x);
     for (int i = 0; i < 3; ++i)
     {
@@ -262,6 +528,19 @@ void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
         out->x_eta_eta[i] = 2*q[12 + i];
         out->x_eta_zeta[i] = q[9 + i];
         out->x_zeta_zeta[i] = 2*q[15 + i];
+    }
+    if (s->coeff_stride == 30)
+    {
+        /* + c30 eta^3 + c21 eta^2 zeta + c12 eta zeta^2 + c03 zeta^3 */
+        for (int i = 0; i < 3; ++i)
+        {
+            double c30 = q[18 + i], c21 = q[21 + i], c12 = q[24 + i], c03 = q[27 + i];
+            out->x_eta[i] += 3*c30*eta*eta + 2*c21*eta*zeta + c12*zeta*zeta;
+            out->x_zeta[i] += c21*eta*eta + 2*c12*eta*zeta + 3*c03*zeta*zeta;
+            out->x_eta_eta[i] += 6*c30*eta + 2*c21*zeta;
+            out->x_eta_zeta[i] += 2*c21*eta + 2*c12*zeta;
+            out->x_zeta_zeta[i] += 2*c12*eta + 6*c03*zeta;
+        }
     }
     ng_cross(out->x_eta, out->x_zeta, out->normal);
     double len = ng_normalise(out->normal);

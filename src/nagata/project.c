@@ -279,7 +279,7 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
     out->iterations = 0;
     out->patches_tested = 1;
 
-    if (surf->config.model == NG_MODEL_NAGATA)
+    if (surf->config.model != NG_MODEL_FLAT)
     {
         int converged = 0, it = 0;
         for (; it < cfg->max_iterations && !converged; ++it)

@@ -11,7 +11,7 @@ ng_surface_config ng_surface_config_default(void)
 {
     ng_surface_config c;
     c.model = NG_MODEL_NAGATA;
-    c.normals = NG_NORMALS_ANGLE;
+    c.normals = NG_NORMALS_JET;
     c.boundary = NG_BOUNDARY_EXTRAPOLATE;
     c.crease_edges = NG_CREASE_STRAIGHT;
     c.feature_angle = 60;
@@ -26,8 +26,8 @@ ng_surface_config ng_surface_config_default(void)
 
 static int config_is_valid(const ng_surface_config *c)
 {
-    return c->model >= NG_MODEL_NAGATA && c->model <= NG_MODEL_FLAT
-        && c->normals >= NG_NORMALS_ANGLE && c->normals <= NG_NORMALS_FIT
+    return c->model >= NG_MODEL_NAGATA && c->model <= NG_MODEL_ARC
+        && c->normals >= NG_NORMALS_ANGLE && c->normals <= NG_NORMALS_JET
         && c->boundary >= NG_BOUNDARY_EXTRAPOLATE && c->boundary <= NG_BOUNDARY_ONE_SIDED
         && c->crease_edges >= NG_CREASE_STRAIGHT && c->crease_edges <= NG_CREASE_TANGENT
         && c->feature_angle >= 0 && c->feature_angle <= 180
@@ -52,6 +52,8 @@ void ng_surface_destroy(ng_surface *s)
     free(s->edge_c);
     free(s->point_on_boundary);
     free(s->coeff);
+    free(s->edge_h);
+    free(s->net);
     free(s->flat_normal);
     free(s->boxes);
     free(s->size);
@@ -544,7 +546,19 @@ ng_status ng_surface_build(const ng_surface_input *in,
     {
         goto done;
     }
-    s->coeff = malloc(18*s->n_tris*sizeof *s->coeff);
+    int arc = cfg.model == NG_MODEL_ARC;
+    s->coeff_stride = arc ? 30 : 18;
+    s->coeff = malloc(s->coeff_stride*s->n_tris*sizeof *s->coeff);
+    if (arc)
+    {
+        s->edge_h = malloc(6*(s->n_edges ? s->n_edges : 1)*sizeof *s->edge_h);
+        s->net = malloc(30*s->n_tris*sizeof *s->net);
+        if (!s->edge_h || !s->net)
+        {
+            st = NG_ERR_NOMEM;
+            goto done;
+        }
+    }
     s->flat_normal = malloc(3*s->n_tris*sizeof *s->flat_normal);
     s->boxes = malloc(6*s->n_tris*sizeof *s->boxes);
     s->size = malloc(s->n_tris*sizeof *s->size);
@@ -608,8 +622,9 @@ size_t ng_surface_bytes(const ng_surface *s)
     size_t nt = s->n_tris, np = s->n_points, ne = s->n_edges;
     return sizeof *s
         + np*(3*sizeof(double) + 1)
-        + nt*(3*sizeof(ng_index)*3 + (9 + 18 + 3 + 6 + 1)*sizeof(double))
+        + nt*(3*sizeof(ng_index)*3 + (9 + s->coeff_stride + 3 + 6 + 1)*sizeof(double))
         + ne*(1 + 3*sizeof(double))
+        + (s->net ? nt*30*sizeof(double) + ne*6*sizeof(double) : 0)
         + s->n_nodes*sizeof(ng_bvh_node) + nt*sizeof(ng_index);
 }
 

@@ -81,8 +81,8 @@ Usage
     \table
         Property         | Description                              | Required | Default
         surface          | file in constant/triSurface              | yes      |
-        surfaceModel     | nagata or flat                           | no       | nagata
-        pointNormals     | angle, equal, area, max (Max 1999) or fit | no      | angle
+        surfaceModel     | nagata (the paper), flat or arc (cubic)  | no       | nagata
+        pointNormals     | jet, angle, equal (the paper), area, max, fit | no  | jet
         featureAngle     | [deg] creases are sharper, in [0,180]    | no       | 60
         flipNormals      | gap positive on the side normals face unless true | no | false
         penaltyScale     | k = penaltyScale (2mu+lambda)/h, > 0     | no       | 10

@@ -108,22 +108,30 @@ Foam::scalar Foam::nagataRigidSurface::readScalar
 }
 
 
+const Foam::wordList& Foam::nagataRigidSurface::modelNames()
+{
+    // in the order of ng_surface_model
+    static const wordList names({"nagata", "flat", "arc"});
+    return names;
+}
+
+
 ng_surface_config Foam::nagataRigidSurface::readConfig(const dictionary& dict)
 {
     ng_surface_config cfg = ng_surface_config_default();
     cfg.model = ng_surface_model
     (
-        readChoice(dict, "surfaceModel", wordList({"nagata", "flat"}), 0)
+        readChoice(dict, "surfaceModel", modelNames(), 0)
     );
     const ng_normal_weighting normals[] =
-        {NG_NORMALS_ANGLE, NG_NORMALS_EQUAL, NG_NORMALS_AREA, NG_NORMALS_MAX,
-         NG_NORMALS_FIT};
+        {NG_NORMALS_JET, NG_NORMALS_ANGLE, NG_NORMALS_EQUAL, NG_NORMALS_AREA,
+         NG_NORMALS_MAX, NG_NORMALS_FIT};
     cfg.normals = normals
     [
         readChoice
         (
             dict, "pointNormals",
-            wordList({"angle", "equal", "area", "max", "fit"}), 0
+            wordList({"jet", "angle", "equal", "area", "max", "fit"}), 0
         )
     ];
     cfg.feature_angle = readScalar(dict, "featureAngle", 60, 0, 180);
@@ -503,7 +511,7 @@ Foam::nagataRigidSurface::nagataRigidSurface
         << tri.size() << " triangles, " << info.n_edges << " edges ("
         << info.n_boundary_edges << " open, " << info.n_crease_edges
         << " creases, " << info.n_guarded_edges << " guarded), model "
-        << (config.model == NG_MODEL_FLAT ? "flat" : "nagata") << endl;
+        << modelNames()[config.model] << endl;
 }
 
 

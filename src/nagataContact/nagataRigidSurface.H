@@ -21,8 +21,8 @@ Usage
     \table
         Property     | Description                               | Required | Default
         surface      | file in constant/triSurface               | yes      |
-        surfaceModel | nagata or flat                            | no       | nagata
-        pointNormals | angle, equal (the paper), area, max or fit | no     | angle
+        surfaceModel | nagata (the paper), flat or arc (cubic)   | no       | nagata
+        pointNormals | jet, angle, equal (the paper), area, max, fit | no  | jet
         featureAngle | [deg] sharper edges are creases, [0,180]  | no       | 60
         flipNormals  | reverse the side the gap is positive on   | no       | false
     \endtable
@@ -96,6 +96,9 @@ public:
 
         //- The build settings from dict (keywords above), checked
         static ng_surface_config readConfig(const dictionary& dict);
+
+        //- The surfaceModel words, in the order of ng_surface_model
+        static const wordList& modelNames();
 
         //- The shared surface of dict's "surface" file and settings:
         //- found in, or added to, the registry of runTime

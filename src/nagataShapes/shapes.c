@@ -286,3 +286,272 @@ double ng_shape_random(unsigned long long *state, double a, double b)
     z ^= z >> 31;
     return a + (b - a)*((z >> 11)*(1.0/9007199254740992.0));
 }
+
+/*
+ * Irregular versions.  Every point moves along the exact surface by up to
+ * `jitter` times the local spacing in each parameter direction (uniform, from
+ * `seed`); points on an open boundary move along it only.  The points move
+ * one after the other, and a move that would leave one of the point's
+ * triangles with less than a quarter of its regular area (or folded) is
+ * drawn again (up to 20 times, else the point stays): two neighbours moving
+ * towards each other by 0.3 each can fold a right triangle.
+ */
+
+/* Grid of (n_i x n_j) points with offsets (du, dv) in cell units, quads
+ * split as ng_shape_cylinder does ((a, b, c), (a, c, d)); periodic in i when
+ * wrap_i, in j when wrap_j.  Signed area of triangle (p, q, r) in cell units. */
+typedef struct grid_jitter
+{
+    int n_i, n_j, wrap_i, wrap_j;
+    double *du, *dv;
+} grid_jitter;
+
+static double grid_area(const grid_jitter *g, int i0, int j0, const int di[3],
+                        const int dj[3])
+{
+    double x[3], y[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        int i = i0 + di[k], j = j0 + dj[k];
+        int ii = g->wrap_i ? (i + g->n_i)%g->n_i : i;
+        int jj = g->wrap_j ? (j + g->n_j)%g->n_j : j;
+        x[k] = i + g->du[(size_t)jj*g->n_i + ii];
+        y[k] = j + g->dv[(size_t)jj*g->n_i + ii];
+    }
+    return 0.5*((x[1] - x[0])*(y[2] - y[0]) - (x[2] - x[0])*(y[1] - y[0]));
+}
+
+/* Whether the triangles of the quads around grid point (i, j) keep a
+ * quarter of their regular area 1/2. */
+static int grid_point_ok(const grid_jitter *g, int i, int j)
+{
+    static const int ai[3] = {0, 1, 1}, aj[3] = {0, 0, 1};
+    static const int bi[3] = {0, 1, 0}, bj[3] = {0, 1, 1};
+    for (int qi = i - 1; qi <= i; ++qi)
+    {
+        for (int qj = j - 1; qj <= j; ++qj)
+        {
+            int in_i = g->wrap_i || (qi >= 0 && qi < g->n_i - 1);
+            int in_j = g->wrap_j || (qj >= 0 && qj < g->n_j - 1);
+            if (in_i && in_j && (grid_area(g, qi, qj, ai, aj) < 0.125
+                              || grid_area(g, qi, qj, bi, bj) < 0.125))
+            {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+static void grid_jitter_points(grid_jitter *g, double jitter, int fix_ends_i,
+                               int fix_ends_j, unsigned long long *seed)
+{
+    for (int j = 0; j < g->n_j; ++j)
+    {
+        for (int i = 0; i < g->n_i; ++i)
+        {
+            size_t p = (size_t)j*g->n_i + i;
+            int free_i = !(fix_ends_i && (i == 0 || i == g->n_i - 1));
+            int free_j = !(fix_ends_j && (j == 0 || j == g->n_j - 1));
+            for (int attempt = 0; attempt < 20; ++attempt)
+            {
+                g->du[p] = free_i ? jitter*ng_shape_random(seed, -1, 1) : 0;
+                g->dv[p] = free_j ? jitter*ng_shape_random(seed, -1, 1) : 0;
+                if (grid_point_ok(g, i, j))
+                {
+                    break;
+                }
+                g->du[p] = g->dv[p] = 0;
+            }
+        }
+    }
+}
+
+static grid_jitter grid_new(int n_i, int n_j, int wrap_i, int wrap_j)
+{
+    grid_jitter g = {n_i, n_j, wrap_i, wrap_j, NULL, NULL};
+    g.du = xmalloc((size_t)n_i*n_j*sizeof *g.du);
+    g.dv = xmalloc((size_t)n_i*n_j*sizeof *g.dv);
+    for (size_t p = 0; p < (size_t)n_i*n_j; ++p)
+    {
+        g.du[p] = g.dv[p] = 0;
+    }
+    return g;
+}
+
+/* Area of triangle t of m projected on its outward radial direction
+ * (negative when folded). */
+static double tri_area_along(const ng_shape *m, size_t t, double radius)
+{
+    const double *a = m->points + 3*m->triangles[3*t];
+    const double *b = m->points + 3*m->triangles[3*t + 1];
+    const double *c = m->points + 3*m->triangles[3*t + 2];
+    double ab[3], ac[3], x[3], mid[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        ab[k] = b[k] - a[k];
+        ac[k] = c[k] - a[k];
+        mid[k] = (a[k] + b[k] + c[k])/(3*radius);
+    }
+    x[0] = ab[1]*ac[2] - ab[2]*ac[1];
+    x[1] = ab[2]*ac[0] - ab[0]*ac[2];
+    x[2] = ab[0]*ac[1] - ab[1]*ac[0];
+    return 0.5*(x[0]*mid[0] + x[1]*mid[1] + x[2]*mid[2]);
+}
+
+void ng_shape_jitter_sphere(ng_shape *m, double radius, double jitter,
+                            unsigned long long seed)
+{
+    /* spacing: the shortest edge at each point; incidence for the check */
+    size_t np = m->n_points, nt = m->n_triangles;
+    double *h = xmalloc(np*sizeof *h);
+    size_t *start = xmalloc((np + 1)*sizeof *start), *tri_of = xmalloc(3*nt*sizeof *tri_of);
+    double *area0 = xmalloc(nt*sizeof *area0);
+    for (size_t i = 0; i <= np; ++i) start[i] = 0;
+    for (size_t i = 0; i < np; ++i) h[i] = HUGE_VAL;
+    for (size_t t = 0; t < nt; ++t)
+    {
+        area0[t] = tri_area_along(m, t, radius);
+        for (int k = 0; k < 3; ++k)
+        {
+            ng_index a = m->triangles[3*t + k], b = m->triangles[3*t + (k + 1)%3];
+            double d = 0;
+            for (int c = 0; c < 3; ++c)
+            {
+                double e = m->points[3*a + c] - m->points[3*b + c];
+                d += e*e;
+            }
+            d = sqrt(d);
+            h[a] = fmin(h[a], d);
+            h[b] = fmin(h[b], d);
+            start[a + 1]++;
+        }
+    }
+    for (size_t i = 0; i < np; ++i) start[i + 1] += start[i];
+    {
+        size_t *fill = xmalloc(np*sizeof *fill);
+        memcpy(fill, start, np*sizeof *fill);
+        for (size_t t = 0; t < nt; ++t)
+            for (int k = 0; k < 3; ++k)
+                tri_of[fill[m->triangles[3*t + k]]++] = t;
+        free(fill);
+    }
+    for (size_t i = 0; i < np; ++i)
+    {
+        double *x = m->points + 3*i, old[3] = {x[0], x[1], x[2]};
+        double e1[3], e2[3], n[3] = {x[0]/radius, x[1]/radius, x[2]/radius};
+        double a[3] = {fabs(n[0]) > 0.6 ? 0 : 1, fabs(n[0]) > 0.6 ? 1 : 0, 0};
+        e1[0] = n[1]*a[2] - n[2]*a[1];
+        e1[1] = n[2]*a[0] - n[0]*a[2];
+        e1[2] = n[0]*a[1] - n[1]*a[0];
+        double l = sqrt(e1[0]*e1[0] + e1[1]*e1[1] + e1[2]*e1[2]);
+        for (int c = 0; c < 3; ++c) e1[c] /= l;
+        e2[0] = n[1]*e1[2] - n[2]*e1[1];
+        e2[1] = n[2]*e1[0] - n[0]*e1[2];
+        e2[2] = n[0]*e1[1] - n[1]*e1[0];
+        for (int attempt = 0; attempt < 20; ++attempt)
+        {
+            double du = jitter*h[i]*ng_shape_random(&seed, -1, 1);
+            double dv = jitter*h[i]*ng_shape_random(&seed, -1, 1);
+            double r = 0;
+            for (int c = 0; c < 3; ++c)
+            {
+                x[c] = old[c] + du*e1[c] + dv*e2[c];
+                r += x[c]*x[c];
+            }
+            r = sqrt(r);
+            for (int c = 0; c < 3; ++c) x[c] *= radius/r;
+            int ok = 1;
+            for (size_t k = start[i]; k < start[i + 1] && ok; ++k)
+            {
+                ok = tri_area_along(m, tri_of[k], radius) >= 0.25*area0[tri_of[k]];
+            }
+            if (ok)
+            {
+                break;
+            }
+            memcpy(x, old, sizeof old);
+        }
+        for (int c = 0; c < 3; ++c) m->normals[3*i + c] = x[c]/radius;
+    }
+    free(h);
+    free(start);
+    free(tri_of);
+    free(area0);
+}
+
+ng_shape ng_shape_cylinder_jittered(int n_theta, int n_z, double radius,
+                                    double theta0, double span, double dz,
+                                    int inward, double jitter,
+                                    unsigned long long seed)
+{
+    ng_shape m = ng_shape_cylinder(n_theta, n_z, radius, theta0, span, dz, inward);
+    int closed = fabs(span - 2*PI) < 1e-12;
+    int n_cols = closed ? n_theta : n_theta + 1;
+    grid_jitter g = grid_new(n_cols, n_z + 1, closed, 0);
+    grid_jitter_points(&g, jitter, !closed, 1, &seed);
+    for (int j = 0; j <= n_z; ++j)
+    {
+        for (int i = 0; i < n_cols; ++i)
+        {
+            size_t p = (size_t)j*n_cols + i;
+            double th = theta0 + span*(i + g.du[p])/n_theta, z = dz*(j + g.dv[p]);
+            double s = inward ? -1 : 1;
+            m.points[3*p] = radius*cos(th);
+            m.points[3*p + 1] = radius*sin(th);
+            m.points[3*p + 2] = z;
+            m.normals[3*p] = s*cos(th);
+            m.normals[3*p + 1] = s*sin(th);
+            m.normals[3*p + 2] = 0;
+        }
+    }
+    free(g.du);
+    free(g.dv);
+    return m;
+}
+
+ng_shape ng_shape_torus(int n_u, int n_v, double big_r, double small_r,
+                        double jitter, unsigned long long seed)
+{
+    ng_shape m;
+    m.n_points = (size_t)n_u*n_v;
+    m.n_triangles = 2*(size_t)n_u*n_v;
+    m.points = xmalloc(3*m.n_points*sizeof(double));
+    m.normals = xmalloc(3*m.n_points*sizeof(double));
+    m.triangles = xmalloc(3*m.n_triangles*sizeof(ng_index));
+    grid_jitter g = grid_new(n_u, n_v, 1, 1);
+    grid_jitter_points(&g, jitter, 0, 0, &seed);
+    for (int j = 0; j < n_v; ++j)
+    {
+        for (int i = 0; i < n_u; ++i)
+        {
+            size_t p = (size_t)j*n_u + i;
+            double u = 2*PI*(i + g.du[p])/n_u, v = 2*PI*(j + g.dv[p])/n_v;
+            double n[3] = {cos(v)*cos(u), cos(v)*sin(u), sin(v)};
+            for (int c = 0; c < 3; ++c)
+            {
+                double axis = c < 2 ? big_r*(c == 0 ? cos(u) : sin(u)) : 0;
+                m.points[3*p + c] = axis + small_r*n[c];
+                m.normals[3*p + c] = n[c];
+            }
+        }
+    }
+    free(g.du);
+    free(g.dv);
+    size_t t = 0;
+    for (int j = 0; j < n_v; ++j)
+    {
+        for (int i = 0; i < n_u; ++i)
+        {
+            ng_index a = (ng_index)(j*n_u + i);
+            ng_index b = (ng_index)(j*n_u + (i + 1)%n_u);
+            ng_index c = (ng_index)(((j + 1)%n_v)*n_u + (i + 1)%n_u);
+            ng_index d = (ng_index)(((j + 1)%n_v)*n_u + i);
+            /* outward: d/du x d/dv points along n */
+            ng_index t1[3] = {a, b, c}, t2[3] = {a, c, d};
+            memcpy(m.triangles + 3*t++, t1, sizeof t1);
+            memcpy(m.triangles + 3*t++, t2, sizeof t2);
+        }
+    }
+    return m;
+}

@@ -14,5 +14,6 @@ int main(void)
     failed += run_hardcase_tests();
     failed += run_contact_tests();
     failed += run_body_tests();
+    failed += run_normals_tests();
     return failed;
 }

@@ -155,11 +155,15 @@ static void test_project_sphere(void **state)
 {
     (void)state;
     ng_shape m = ng_shape_sphere(3, 1.0);
-    ng_normal_weighting kinds[2] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE};
-    const char *names[2] = {"sphere, exact normals", "sphere, angle normals"};
-    for (int k = 0; k < 2; ++k)
+    ng_normal_weighting kinds[4] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE,
+                                     NG_NORMALS_JET, NG_NORMALS_JET};
+    ng_surface_model models[4] = {NG_MODEL_NAGATA, NG_MODEL_NAGATA, NG_MODEL_NAGATA,
+                                  NG_MODEL_ARC};
+    const char *names[4] = {"sphere, exact normals", "sphere, angle normals",
+                            "sphere, jet normals", "sphere, arc model"};
+    for (int k = 0; k < 4; ++k)
     {
-        ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[k]);
+        ng_surface *s = test_build(&m, models[k], kinds[k]);
         sweep_result res = project_sweep(s, test_sphere_gap, 1.0, sample_near_sphere, 4000, 400);
         report_and_check(names[k], &res, 1.0);
         ng_surface_destroy(s);
@@ -171,11 +175,15 @@ static void test_project_cylinder(void **state)
 {
     (void)state;
     ng_shape m = ng_shape_cylinder(48, 8, 1.0, 0, 2*TEST_PI, 2*TEST_PI/48, 0);
-    ng_normal_weighting kinds[2] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE};
-    const char *names[2] = {"cylinder, exact normals", "cylinder, angle normals"};
-    for (int k = 0; k < 2; ++k)
+    ng_normal_weighting kinds[4] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE,
+                                     NG_NORMALS_JET, NG_NORMALS_JET};
+    ng_surface_model models[4] = {NG_MODEL_NAGATA, NG_MODEL_NAGATA, NG_MODEL_NAGATA,
+                                  NG_MODEL_ARC};
+    const char *names[4] = {"cylinder, exact normals", "cylinder, angle normals",
+                            "cylinder, jet normals", "cylinder, arc model"};
+    for (int k = 0; k < 4; ++k)
     {
-        ng_surface *s = test_build(&m, NG_MODEL_NAGATA, kinds[k]);
+        ng_surface *s = test_build(&m, models[k], kinds[k]);
         sweep_result res = project_sweep(s, test_cylinder_gap, 1.0, sample_near_cylinder, 4000, 400);
         report_and_check(names[k], &res, 1.0);
         ng_surface_destroy(s);

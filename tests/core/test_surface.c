@@ -150,7 +150,7 @@ static void test_orient_consistently(void **state)
 {
     (void)state;
     ng_shape m = ng_shape_cylinder(8, 2, 1.0, 0, 1.5, 0.5, 1);
-    ng_surface *clean = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    ng_surface *clean = test_build(&m, NG_MODEL_NAGATA, ng_surface_config_default().normals);
     ng_index *tris = malloc(3*m.n_triangles*sizeof *tris);
     memcpy(tris, m.triangles, 3*m.n_triangles*sizeof *tris);
     const size_t reversed[3] = {3, 8, 9};

@@ -38,6 +38,7 @@ int run_project_tests(void);
 int run_hardcase_tests(void);
 int run_contact_tests(void);
 int run_body_tests(void);
+int run_normals_tests(void);
 
 /* Figures a test measured, printed as "# name: value" lines (TAP comments),
  * so tests/Alltest and a reader see them. */

@@ -33,19 +33,26 @@ typedef struct ng_surface ng_surface;
 typedef enum ng_surface_model
 {
     NG_MODEL_NAGATA = 0,    /* quadratic Nagata patches */
-    NG_MODEL_FLAT           /* the same patches with zero edge coefficients */
+    NG_MODEL_FLAT,          /* the same patches with zero edge coefficients */
+    NG_MODEL_ARC            /* cubic Bezier triangles whose edges follow
+                               circular arcs (patch.c): error O(theta^6) R
+                               on an arc of facet angle theta, Nagata's
+                               O(theta^4) R; not in the paper */
 } ng_surface_model;
 
 typedef enum ng_normal_weighting
 {
-    NG_NORMALS_ANGLE = 0,   /* face normals weighted by the corner angle (default) */
+    NG_NORMALS_ANGLE = 0,   /* face normals weighted by the corner angle */
     NG_NORMALS_EQUAL,       /* mean of the unit face normals (the paper) */
     NG_NORMALS_AREA,        /* face normals weighted by the face area */
     NG_NORMALS_SUPPLIED,    /* the caller's point normals, no crease splitting */
     NG_NORMALS_MAX,         /* Max's weights sin(a)/(|e1||e2|): exact on spheres */
-    NG_NORMALS_FIT          /* quadratic fit of the neighbours, from angle
+    NG_NORMALS_FIT,         /* quadratic fit of the neighbours, from angle
                                weights (normals.c): order 4 on irregular
                                meshes where weighted means give order 2 */
+    NG_NORMALS_JET          /* osculating jet of degree up to 4 over two rings
+                               of neighbours (normals.c): order 4 on irregular
+                               meshes, crease-aware (default) */
 } ng_normal_weighting;
 
 typedef enum ng_crease_edges
@@ -66,7 +73,7 @@ typedef enum ng_boundary_normals
 typedef struct ng_surface_config
 {
     ng_surface_model model;          /* default NG_MODEL_NAGATA */
-    ng_normal_weighting normals;     /* default NG_NORMALS_ANGLE */
+    ng_normal_weighting normals;     /* default NG_NORMALS_JET */
     ng_boundary_normals boundary;    /* default NG_BOUNDARY_EXTRAPOLATE */
     ng_crease_edges crease_edges;    /* default NG_CREASE_STRAIGHT */
     double feature_angle;            /* [deg] in [0,180]: an edge whose face normals
@@ -168,7 +175,8 @@ void ng_surface_corner_normal(const ng_surface *surface, ng_index t, int k,
 ng_index ng_surface_neighbour(const ng_surface *surface, ng_index t, int k,
                               int *crease);
 
-/* Edge coefficient vector of edge k of triangle t (zero in flat mode). */
+/* Edge coefficient vector of edge k of triangle t (zero in the flat and arc
+ * models). */
 void ng_surface_edge_coeff(const ng_surface *surface, ng_index t, int k,
                            double c[3]);
 

@@ -36,6 +36,22 @@ ng_shape ng_shape_cylinder(int n_theta, int n_z, double radius, double theta0,
  * two triangles per cell, outward. */
 ng_shape ng_shape_box(int n, double a, double b, double c);
 
+/* Irregular meshes: points moved along the exact surface by up to `jitter`
+ * of the local spacing in each direction, uniform from `seed`; points on an
+ * open boundary move along it only; a move that would leave a triangle with
+ * less than a quarter of its area is drawn again.  Normals stay exact. */
+void ng_shape_jitter_sphere(ng_shape *m, double radius, double jitter,
+                            unsigned long long seed);
+ng_shape ng_shape_cylinder_jittered(int n_theta, int n_z, double radius,
+                                    double theta0, double span, double dz,
+                                    int inward, double jitter,
+                                    unsigned long long seed);
+
+/* Torus about the z axis, tube centre radius big_r and tube radius small_r,
+ * n_u x n_v quads split in two, outward, with the same jitter (0: regular). */
+ng_shape ng_shape_torus(int n_u, int n_v, double big_r, double small_r,
+                        double jitter, unsigned long long seed);
+
 /* Wrap a test mesh as core input. */
 ng_surface_input ng_shape_input(const ng_shape *m);
 

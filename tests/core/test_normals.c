@@ -1,0 +1,322 @@
+/*
+ * test_normals.c - jet vertex normals and the arc model on irregular meshes:
+ * cylinders, spheres and tori whose points are moved along the exact surface
+ * by up to 0.3 of the spacing (ng_shape_*_jittered), several seeds.
+ *
+ * Normal error: the largest angle between a corner normal and the exact
+ * normal, interior points and open-boundary points apart.  Surface error: the
+ * largest distance to the exact surface over a 16 x 16 sample of every patch
+ * away from open boundaries, divided by the sagitta R (1 - cos(theta/2)) of a
+ * flat chord of the facet angle theta.
+ */
+#include <stdlib.h>
+
+#include "tests.h"
+
+#define JITTER 0.3
+
+typedef struct normal_error
+{
+    double interior, boundary; /* [deg] */
+} normal_error;
+
+static ng_surface *build(const ng_shape *m, ng_surface_model model,
+                         ng_normal_weighting normals)
+{
+    return test_build(m, model, normals);
+}
+
+static char *boundary_points(const ng_surface *s)
+{
+    char *on = calloc(ng_surface_n_points(s), 1);
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        ng_index v[3];
+        ng_surface_triangle(s, (ng_index)t, v);
+        for (int k = 0; k < 3; ++k)
+        {
+            if (ng_surface_neighbour(s, (ng_index)t, k, NULL) < 0)
+            {
+                on[v[k]] = on[v[(k + 1)%3]] = 1;
+            }
+        }
+    }
+    return on;
+}
+
+static normal_error normal_errors(const ng_shape *m, ng_normal_weighting normals)
+{
+    ng_surface *s = build(m, NG_MODEL_NAGATA, normals);
+    char *on = boundary_points(s);
+    normal_error e = {0, 0};
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        ng_index v[3];
+        ng_surface_triangle(s, (ng_index)t, v);
+        for (int k = 0; k < 3; ++k)
+        {
+            double n[3], x[3];
+            ng_surface_corner_normal(s, (ng_index)t, k, n);
+            const double *ex = m->normals + 3*v[k];
+            x[0] = n[1]*ex[2] - n[2]*ex[1];
+            x[1] = n[2]*ex[0] - n[0]*ex[2];
+            x[2] = n[0]*ex[1] - n[1]*ex[0];
+            double a = atan2(norm3(x), dot3(n, ex))*180/TEST_PI;
+            double *slot = on[v[k]] ? &e.boundary : &e.interior;
+            *slot = fmax(*slot, a);
+        }
+    }
+    free(on);
+    ng_surface_destroy(s);
+    return e;
+}
+
+static double surface_error(const ng_shape *m, ng_surface_model model,
+                            ng_normal_weighting normals,
+                            double (*gap)(const double[3], double), double r)
+{
+    ng_surface *s = build(m, model, normals);
+    char *on = boundary_points(s);
+    double worst = 0;
+    const int n = 16;
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        ng_index v[3];
+        ng_surface_triangle(s, (ng_index)t, v);
+        if (on[v[0]] || on[v[1]] || on[v[2]])
+        {
+            continue;
+        }
+        for (int i = 0; i <= n; ++i)
+        {
+            for (int j = 0; j <= i; ++j)
+            {
+                double x[3];
+                ng_patch_point(s, (ng_index)t, (double)i/n, (double)j/n, x);
+                worst = fmax(worst, fabs(gap(x, r)));
+            }
+        }
+    }
+    free(on);
+    ng_surface_destroy(s);
+    return worst;
+}
+
+static double torus_gap(const double x[3], double r)
+{
+    double rho = sqrt(x[0]*x[0] + x[1]*x[1]) - 1;
+    return sqrt(rho*rho + x[2]*x[2]) - r;
+}
+
+static double sagitta(double facet_deg)
+{
+    return 1 - cos(0.5*facet_deg*TEST_PI/180);
+}
+
+/* A closed cylinder of n facets around, 8 rows of square-ish quads. */
+static ng_shape cylinder(int n, unsigned long long seed)
+{
+    return ng_shape_cylinder_jittered(n, 8, 1.0, 0, 2*TEST_PI, 2*TEST_PI/n, 0,
+                                      JITTER, seed);
+}
+
+static void test_jet_normals_cylinder(void **state)
+{
+    (void)state;
+    /* 15, 7.5 and 3.75 degree facets; order from the two finest */
+    const int facets[3] = {24, 48, 96};
+    for (unsigned long long seed = 1; seed <= 3; ++seed)
+    {
+        normal_error jet[3], angle[3];
+        for (int l = 0; l < 3; ++l)
+        {
+            ng_shape m = cylinder(facets[l], seed);
+            jet[l] = normal_errors(&m, NG_NORMALS_JET);
+            angle[l] = normal_errors(&m, NG_NORMALS_ANGLE);
+            REPORT("irregular cylinder seed %llu, %.2f deg facets: normal error "
+                   "[deg] jet %.2e (open ends %.2e), angle %.2e, ", seed,
+                   360.0/facets[l], jet[l].interior, jet[l].boundary, angle[l].interior);
+            ng_shape_free(&m);
+        }
+        double order = log(jet[1].interior/jet[2].interior)/log(2.0);
+        REPORT("irregular cylinder seed %llu: jet normal order %.2f", seed, order);
+        assert_true(order >= 3);
+        assert_true(jet[0].interior <= 1.3);    /* measured 0.08-0.13 deg */
+        assert_true(jet[1].boundary <= 0.05);   /* measured 3.4e-3-3.8e-3 */
+        assert_true(10*jet[1].interior <= angle[1].interior);
+    }
+}
+
+static void test_jet_normals_sphere(void **state)
+{
+    (void)state;
+    for (unsigned long long seed = 1; seed <= 3; ++seed)
+    {
+        double err[4];
+        for (int l = 0; l < 4; ++l)
+        {
+            ng_shape m = ng_shape_sphere(l + 2, 1.0);
+            ng_shape_jitter_sphere(&m, 1.0, JITTER, seed);
+            err[l] = normal_errors(&m, NG_NORMALS_JET).interior;
+            REPORT("irregular icosphere seed %llu, %zu triangles: jet normal error %.2e deg",
+                   seed, m.n_triangles, err[l]);
+            ng_shape_free(&m);
+        }
+        double order = log(err[2]/err[3])/log(2.0);
+        REPORT("irregular icosphere seed %llu: jet normal order %.2f", seed, order);
+        assert_true(order >= 3);
+        assert_true(err[1] <= 0.1);   /* 8-degree facets: measured 7e-3-1.1e-2 */
+    }
+}
+
+static void test_jet_normals_keep_creases(void **state)
+{
+    (void)state;
+    /* a box: every corner normal is its face's, exactly (planar fits) */
+    ng_shape m = ng_shape_box(3, 1.0, 2.0, 0.5);
+    ng_surface *s = build(&m, NG_MODEL_NAGATA, NG_NORMALS_JET);
+    double worst = 0;
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        ng_index v[3];
+        ng_surface_triangle(s, (ng_index)t, v);
+        const double *a = m.points + 3*v[0], *b = m.points + 3*v[1], *c = m.points + 3*v[2];
+        double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        double ac[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        double fn[3] = {ab[1]*ac[2] - ab[2]*ac[1], ab[2]*ac[0] - ab[0]*ac[2],
+                        ab[0]*ac[1] - ab[1]*ac[0]};
+        double l = norm3(fn);
+        for (int k = 0; k < 3; ++k)
+        {
+            double n[3];
+            ng_surface_corner_normal(s, (ng_index)t, k, n);
+            worst = fmax(worst, fabs(1 - dot3(n, fn)/l));
+        }
+    }
+    REPORT("box, jet normals: worst 1 - n.n_face %.1e", worst);
+    assert_true(worst <= 1e-12);
+    ng_surface_destroy(s);
+    ng_shape_free(&m);
+}
+
+/* The circle x^2 + y^2 = 1 from angle 0 to theta as one arc-model edge:
+ * the largest radial error. */
+static double arc_edge_error(double theta)
+{
+    double x0[3] = {1, 0, 0}, x1[3] = {cos(theta), sin(theta), 0}, h0[3], h1[3];
+    assert_int_equal(ng_arc_handles(x0, x1, x0, x1, h0, h1), NG_EDGE_EXACT);
+    double worst = 0;
+    for (int i = 0; i <= 200; ++i)
+    {
+        double u = i/200.0, v = 1 - u, x[3];
+        for (int k = 0; k < 3; ++k)
+        {
+            x[k] = v*v*v*x0[k] + 3*v*v*u*(x0[k] + h0[k]) + 3*v*u*u*(x1[k] + h1[k])
+                 + u*u*u*x1[k];
+        }
+        worst = fmax(worst, fabs(norm3(x) - 1));
+    }
+    return worst;
+}
+
+static void test_arc_edges_follow_circles(void **state)
+{
+    (void)state;
+    /* the cubic that meets the arc at its middle: 2.7e-4 R at 90 degrees
+     * (the known figure for the 4/3 tan(theta/4) handles), order 6 */
+    double e90 = arc_edge_error(TEST_PI/2), e30 = arc_edge_error(TEST_PI/6);
+    double e15 = arc_edge_error(TEST_PI/12);
+    double nagata15 = (cos(TEST_PI/24) + 1/cos(TEST_PI/24))/2 - 1;
+    REPORT("arc edge on a circle: radial error 90 deg %.3e, 30 deg %.3e, 15 deg %.3e R "
+           "(order %.2f); Nagata's parabola at 15 deg %.3e R", e90, e30, e15,
+           log(e30/e15)/log(2.0), nagata15);
+    assert_true(e90 > 2.5e-4 && e90 < 2.9e-4);
+    assert_true(log(e30/e15)/log(2.0) > 5.8);
+    assert_true(1000*e15 < nagata15);
+}
+
+static void test_arc_model_surfaces(void **state)
+{
+    (void)state;
+    /* exact normals: the model's own error; jet normals: the default's */
+    const int deg[3] = {30, 15, 7};
+    for (unsigned long long seed = 1; seed <= 2; ++seed)
+    {
+        double arc_cyl[3], ngt_cyl[3], arc_tor[3], ngt_tor[3], facet[3];
+        for (int l = 0; l < 3; ++l)
+        {
+            int n = 360/deg[l];
+            facet[l] = 360.0/n;
+            double sag = sagitta(facet[l]);
+            ng_shape c = cylinder(n, seed);
+            ng_shape t = ng_shape_torus(n*5/2, n, 1.0, 0.4, JITTER, seed);
+            arc_cyl[l] = surface_error(&c, NG_MODEL_ARC, NG_NORMALS_SUPPLIED, test_cylinder_gap, 1)/sag;
+            ngt_cyl[l] = surface_error(&c, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED, test_cylinder_gap, 1)/sag;
+            arc_tor[l] = surface_error(&t, NG_MODEL_ARC, NG_NORMALS_SUPPLIED, torus_gap, 0.4)/sag;
+            ngt_tor[l] = surface_error(&t, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED, torus_gap, 0.4)/sag;
+            double arc_jet = surface_error(&c, NG_MODEL_ARC, NG_NORMALS_JET, test_cylinder_gap, 1)/sag;
+            double ngt_jet = surface_error(&c, NG_MODEL_NAGATA, NG_NORMALS_JET, test_cylinder_gap, 1)/sag;
+            double arc_jet_t = surface_error(&t, NG_MODEL_ARC, NG_NORMALS_JET, torus_gap, 0.4)/sag;
+            double ngt_jet_t = surface_error(&t, NG_MODEL_NAGATA, NG_NORMALS_JET, torus_gap, 0.4)/sag;
+            REPORT("irregular seed %llu, %.1f deg facets, error/sagitta, exact normals: "
+                   "cylinder arc %.2e nagata %.2e, torus arc %.2e nagata %.2e; jet normals: "
+                   "cylinder arc %.2e nagata %.2e, torus arc %.2e nagata %.2e", seed,
+                   360.0/n, arc_cyl[l], ngt_cyl[l], arc_tor[l], ngt_tor[l], arc_jet,
+                   ngt_jet, arc_jet_t, ngt_jet_t);
+            if (l == 1)
+            {
+                /* 15 degrees, default normals: within 2% of the sagitta
+                 * (measured 1.5-1.6%; Nagata 2.8-4.4%) */
+                assert_true(arc_jet <= 0.02);
+                assert_true(arc_jet_t <= 0.02);
+            }
+            ng_shape_free(&c);
+            ng_shape_free(&t);
+        }
+        /* error/sagitta ~ theta^(order - 2) */
+        double order = 2 + log(arc_cyl[1]/arc_cyl[2])/log(facet[1]/facet[2]);
+        REPORT("irregular seed %llu: arc model cylinder order %.2f", seed, order);
+        assert_true(order >= 3.5);
+        for (int l = 0; l < 3; ++l)
+        {
+            assert_true(3*arc_cyl[l] <= ngt_cyl[l]);   /* measured 4.5-5.8x */
+            assert_true(arc_tor[l] <= ngt_tor[l]);      /* measured 1.1-2x */
+        }
+    }
+}
+
+static void test_arc_model_sphere(void **state)
+{
+    (void)state;
+    /* a sphere is where the cubic's centre point (PN triangles) limits the
+     * arc model: its edges are exact to O(theta^6), its interior 1.3x
+     * Nagata's error with exact normals; with jet normals on irregular
+     * spheres it is the better of the two */
+    for (int l = 2; l <= 4; ++l)
+    {
+        ng_shape m = ng_shape_sphere(l, 1.0);
+        ng_shape_jitter_sphere(&m, 1.0, JITTER, 1);
+        double arc = surface_error(&m, NG_MODEL_ARC, NG_NORMALS_SUPPLIED, test_sphere_gap, 1);
+        double ngt = surface_error(&m, NG_MODEL_NAGATA, NG_NORMALS_SUPPLIED, test_sphere_gap, 1);
+        double arc_jet = surface_error(&m, NG_MODEL_ARC, NG_NORMALS_JET, test_sphere_gap, 1);
+        double ngt_jet = surface_error(&m, NG_MODEL_NAGATA, NG_NORMALS_JET, test_sphere_gap, 1);
+        REPORT("irregular icosphere %zu triangles, error/R: exact normals arc %.2e nagata "
+               "%.2e; jet normals arc %.2e nagata %.2e", m.n_triangles, arc, ngt, arc_jet, ngt_jet);
+        assert_true(arc <= 2*ngt);
+        assert_true(arc_jet <= 1.1*ngt_jet);
+        ng_shape_free(&m);
+    }
+}
+
+int run_normals_tests(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_jet_normals_cylinder),
+        cmocka_unit_test(test_jet_normals_sphere),
+        cmocka_unit_test(test_jet_normals_keep_creases),
+        cmocka_unit_test(test_arc_edges_follow_circles),
+        cmocka_unit_test(test_arc_model_surfaces),
+        cmocka_unit_test(test_arc_model_sphere),
+    };
+    return cmocka_run_group_tests_name("normals", tests, NULL, NULL);
+}
