@@ -6,13 +6,13 @@
  *     nagataBench [-min N] [-max N] [-queries Q] [-seconds S] [-csv FILE]
  *
  * Surfaces: icosahedral spheres of radius 1 from at least -min (default 1000)
- * to at most -max (default 1.5e6) triangles (1280, 5120, ... 1310720), angle
- * normals.  Query points: uniform on the sphere, at a random distance up to
+ * to at most -max (default 1.5e6) triangles (1280, 5120, ... 1310720), the
+ * default (jet) normals.  Query points: uniform on the sphere, at a random distance up to
  * one mean edge length h from it (inside and out), search radius 2h, cold
  * (no warm start); and, as a contact patch queries, along a spiral with each
  * query warm-started from the previous one's patch ("warm").  Per size it
- * prints the build time of each model, queries per second for flat and
- * Nagata through the hierarchy (Q queries, default 200000) and through brute
+ * prints the build time of each model (flat, Nagata, arc), queries per
+ * second for flat, Nagata and arc through the hierarchy (Q queries, default 200000) and through brute
  * force (as many as fit in S seconds, default 1),
  * the Newton iterations (mean, max), the patches projected on per query and
  * the bytes per triangle.  Each row is also printed as a CSV line starting
@@ -166,42 +166,48 @@ int main(int argc, char **argv)
     }
     const char *header = "triangles,build_flat_s,build_nagata_s,bytes_per_triangle,"
                          "qps_flat_bvh,qps_nagata_bvh,qps_nagata_bvh_coherent,"
+                         "build_arc_s,qps_arc_bvh,arc_newton_mean,"
                          "qps_flat_brute,qps_nagata_brute,"
                          "newton_mean,newton_max,patches_per_query,failed";
     if (csv) fprintf(csv, "%s\n", header);
 
     printf("nagataBench: spheres, queries within one edge length h, search radius 2h\n");
-    printf("%9s %8s %8s %6s %10s %10s %10s %9s %9s %6s %4s %6s\n", "triangles",
+    printf("%9s %8s %8s %6s %10s %10s %10s %8s %10s %9s %9s %6s %4s %6s\n", "triangles",
            "build-fl", "build-ng", "B/tri", "flat BVH/s", "ngt BVH/s", "ngt warm/s",
-           "flat bf/s", "ngt bf/s", "Newton", "max", "tested");
+           "build-arc", "arc BVH/s", "flat bf/s", "ngt bf/s", "Newton", "max", "tested");
     for (int level = 1; level <= 8; ++level)
     {
         double n = 20*pow(4, level);
         if (n < min_tris) continue;
         if (n > max_tris) break;
         ng_shape m = ng_shape_sphere(level, 1.0);
-        double t_flat, t_nagata;
+        double t_flat, t_nagata, t_arc;
         ng_surface *flat = build(&m, NG_MODEL_FLAT, &t_flat);
         ng_surface *nagata = build(&m, NG_MODEL_NAGATA, &t_nagata);
+        ng_surface *arc = build(&m, NG_MODEL_ARC, &t_arc);
         double bytes = (double)ng_surface_bytes(nagata)/m.n_triangles;
         query_stats fb = run_queries(flat, NG_SEARCH_BVH, queries, 1e30, 0);
         query_stats nb = run_queries(nagata, NG_SEARCH_BVH, queries, 1e30, 0);
         query_stats nw = run_queries(nagata, NG_SEARCH_BVH, queries, 1e30, 1);
+        query_stats ab = run_queries(arc, NG_SEARCH_BVH, queries, 1e30, 0);
         query_stats fr = run_queries(flat, NG_SEARCH_BRUTE_FORCE, queries, seconds, 0);
         query_stats nr = run_queries(nagata, NG_SEARCH_BRUTE_FORCE, queries, seconds, 0);
-        printf("%9zu %7.3fs %7.3fs %6.0f %10.0f %10.0f %10.0f %9.1f %9.1f %6.2f %4d %6.2f\n",
-               m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, nw.qps, fr.qps,
-               nr.qps, nb.mean_iterations, nb.max_iterations, nb.mean_tested);
+        printf("%9zu %7.3fs %7.3fs %6.0f %10.0f %10.0f %10.0f %7.3fs %10.0f %9.1f %9.1f %6.2f %4d %6.2f\n",
+               m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, nw.qps, t_arc, ab.qps,
+               fr.qps, nr.qps, nb.mean_iterations, nb.max_iterations, nb.mean_tested);
         char row[512];
-        snprintf(row, sizeof row, "%zu,%.6f,%.6f,%.1f,%.1f,%.1f,%.1f,%.2f,%.2f,%.3f,%d,%.3f,%ld",
-                 m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, nw.qps, fr.qps, nr.qps,
-                 nb.mean_iterations, nb.max_iterations, nb.mean_tested,
-                 fb.failed + nb.failed + nw.failed + fr.failed + nr.failed);
+        snprintf(row, sizeof row,
+                 "%zu,%.6f,%.6f,%.1f,%.1f,%.1f,%.1f,%.6f,%.1f,%.3f,%.2f,%.2f,%.3f,%d,%.3f,%ld",
+                 m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, nw.qps, t_arc, ab.qps,
+                 ab.mean_iterations, fr.qps, nr.qps, nb.mean_iterations, nb.max_iterations,
+                 nb.mean_tested, fb.failed + nb.failed + nw.failed + ab.failed + fr.failed
+                 + nr.failed);
         printf("csv,%s\n", row);
         if (csv) fprintf(csv, "%s\n", row);
         fflush(stdout);
         ng_surface_destroy(flat);
         ng_surface_destroy(nagata);
+        ng_surface_destroy(arc);
         ng_shape_free(&m);
     }
     printf("csv columns: %s\n", header);

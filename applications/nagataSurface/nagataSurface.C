@@ -8,9 +8,15 @@ Description
     Builds a rigid tool surface as the nagataContact boundary condition does
     (same keywords, as options) and reports what it found: triangles, edges,
     open boundary edges, creases, guarded edges, and the largest and mean
-    distance between the flat and the Nagata surface.  Writes the smoothed
-    surface refined n x n per triangle as <output>.vtk and <output>.stl, so
-    it can be looked at before running.
+    distance between the flat and the smoothed surface.  Estimates the
+    smoothed surface's own error as a length: the largest distance from it
+    to the same file smoothed by the other curved model (nagata <-> arc) and
+    by other vertex normals (jet <-> max); where the two differ, at least one
+    is that far off the true surface.  With -overlap, the expected
+    penetration of the contact, it warns when that estimate is more than a
+    tenth of it (the contact force then depends on the tool mesh).  Writes the
+    smoothed surface refined n x n per triangle as <output>.vtk and
+    <output>.stl, so it can be looked at before running.
 
 Usage
     nagataSurface <surfaceFile> [OPTIONS]
@@ -18,10 +24,11 @@ Usage
     \table
         Option          | Description                         | Default
         -surfaceModel   | nagata, flat or arc                 | nagata
-        -pointNormals   | jet, angle, equal, area, max or fit | jet
+        -pointNormals   | jet, angle, equal, area, max, fit or file | jet
         -featureAngle   | creases are sharper [deg]           | 60
         -flipNormals    | reverse the normals                 | off
         -refine         | subdivisions per triangle edge      | 4
+        -overlap        | expected penetration [m]: warn when the error estimate exceeds a tenth | none
         -output         | output file name without extension  | <surface>_smoothed
     \endtable
 
@@ -35,6 +42,53 @@ Usage
 
 using namespace Foam;
 
+// The largest distance from points of surf (an n x n sample of every
+// patch) to the surface other, by closest-point projection within radius.
+static scalar spread(const ng_surface* surf, const ng_surface* other,
+                     const label n, const scalar radius)
+{
+    scalar worst = 0;
+    for (size_t t = 0; t < ng_surface_n_triangles(surf); ++t)
+    {
+        for (label i = 0; i <= n; ++i)
+        {
+            for (label j = 0; j <= i; ++j)
+            {
+                double x[3];
+                ng_patch_point(surf, ng_index(t), scalar(i)/n, scalar(j)/n, x);
+                ng_projection p;
+                ng_project_point(other, x, radius, ng_index(t), nullptr, &p);
+                worst = max(worst, scalar(p.distance));
+            }
+        }
+    }
+    return worst;
+}
+
+
+// surf's file built again with one setting changed
+static ng_surface* rebuilt
+(
+    const triSurface& tri,
+    const fileName& file,
+    ng_surface_config cfg,
+    const dictionary& dict,
+    const bool otherModel
+)
+{
+    if (otherModel)
+    {
+        cfg.model = cfg.model == NG_MODEL_ARC ? NG_MODEL_NAGATA : NG_MODEL_ARC;
+    }
+    else
+    {
+        cfg.normals = cfg.normals == NG_NORMALS_JET ? NG_NORMALS_MAX : NG_NORMALS_JET;
+    }
+    ng_surface_info info;
+    return nagataRigidSurface::build(tri, file, cfg, dict, info);
+}
+
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -46,11 +100,16 @@ int main(int argc, char *argv[])
     argList::noFunctionObjects();
     argList::addArgument("surfaceFile");
     argList::addOption("surfaceModel", "word", "nagata (default), flat or arc");
-    argList::addOption("pointNormals", "word", "jet (default), angle, equal, area, max or fit");
+    argList::addOption("pointNormals", "word", "jet (default), angle, equal, area, max, fit or file");
     argList::addOption("featureAngle", "deg", "crease angle (default 60)");
     argList::addBoolOption("flipNormals", "reverse the side the gap is positive on");
     argList::addOption("refine", "n", "subdivisions per triangle edge (default 4)");
     argList::addOption("output", "name", "output name without extension");
+    argList::addOption
+    (
+        "overlap", "m",
+        "expected penetration: warn when the error estimate exceeds a tenth of it"
+    );
     argList args(argc, argv, false, false, false);
 
     const fileName file(args[1]);
@@ -116,6 +175,45 @@ int main(int argc, char *argv[])
         << " distance: max " << maxDist << ", mean " << sumDist/max(nSamples, 1)
         << " (" << maxDist/max(info.mean_edge_length, VSMALL)
         << " mean edges)" << nl;
+
+    // The error estimate: spreads to the other curved model and normals
+    {
+        const scalar radius = 2*info.mean_edge_length;
+        ng_surface* byModel = rebuilt(tri, file, cfg, dict, true);
+        ng_surface* byNormals = rebuilt(tri, file, cfg, dict, false);
+        const scalar modelSpread = spread(surf, byModel, n, radius);
+        const scalar normalsSpread = spread(surf, byNormals, n, radius);
+        ng_surface_destroy(byModel);
+        ng_surface_destroy(byNormals);
+        const scalar estimate = max(modelSpread, normalsSpread);
+        Info<< "    error estimate " << estimate << " (to surfaceModel "
+            << nagataRigidSurface::modelNames()
+               [cfg.model == NG_MODEL_ARC ? NG_MODEL_NAGATA : NG_MODEL_ARC]
+            << ": " << modelSpread << ", to pointNormals "
+            << (cfg.normals == NG_NORMALS_JET ? "max" : "jet") << ": "
+            << normalsSpread << ")" << nl;
+        if (args.found("overlap"))
+        {
+            const scalar overlap = args.get<scalar>("overlap");
+            if (!(overlap > 0))
+            {
+                FatalErrorInFunction
+                    << "option -overlap: " << overlap << " must be positive"
+                    << exit(FatalError);
+            }
+            Info<< "    error estimate / overlap " << estimate/overlap << nl;
+            if (estimate > 0.1*overlap)
+            {
+                WarningInFunction
+                    << "the smoothed surface of " << file << " may be "
+                    << estimate << " off the true surface, "
+                    << 100*estimate/overlap << "% of the overlap " << overlap
+                    << ": the contact force will depend on the tool mesh."
+                    << " Refine the surface file, or try -surfaceModel arc"
+                    << nl << endl;
+            }
+        }
+    }
 
     const word output
     (

@@ -316,6 +316,7 @@ static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
 #define NG_JET_MAX_TERMS 14
 #define NG_JET_RINGS 3          /* rings of neighbours gathered */
 #define NG_JET_MAX_ELEVATION 0.4226 /* sin 25 deg: the steepest chord used */
+#define NG_JET_MIN_SPREAD 0.3   /* least eigenvalue ratio of a ring's directions */
 
 /* Number of monomials u^i w^j with 1 <= i + j <= degree. */
 static int jet_terms(int degree)
@@ -386,12 +387,14 @@ static int least_squares(double *A, double *b, int m, int n, double *x)
  * starting from the group's triangles, every point of a triangle in the set
  * adds the triangles of its own group that holds one of them, so a ring
  * never crosses a crease.  mark[t] == stamp flags triangles in the set;
- * pts[0] is v.  Returns the number of points (at most NG_JET_MAX_POINTS).
+ * pts[0] is v, ring k (from 1) ends at pts[ring_end[k - 1]].  Returns the
+ * number of points (at most NG_JET_MAX_POINTS).
  */
 static int jet_neighbourhood(const ng_surface *s, const size_t *start,
                              const size_t *entries, const ng_index *group,
                              size_t v, ng_index root, int rings,
-                             size_t *mark, size_t stamp, ng_index *pts)
+                             size_t *mark, size_t stamp, ng_index *pts,
+                             int *ring_end)
 {
     int n = 1, done = 0;
     pts[0] = (ng_index)v;
@@ -426,6 +429,7 @@ static int jet_neighbourhood(const ng_surface *s, const size_t *start,
             }
         }
         done = end;
+        ring_end[ring - 1] = n;
         if (ring == rings)
         {
             break;
@@ -468,16 +472,21 @@ static int jet_neighbourhood(const ng_surface *s, const size_t *start,
  * of face normals is O(h) on irregular ones.
  *   Choices, measured on cylinders and spheres with points moved by 0.3 of
  * the spacing (tests/core/test_normals.c): three rings of neighbours, weights
- * 1/|q - v|^4, and only chords within 25 degrees of the tangent plane (a
- * height function over a wider cone is steep, and on coarse meshes the far
- * rings spoil the fit: 10 degrees of error at 30-degree facets without the
- * cut, 2.5 with it).  D is 4 when the points are at least 1.5 times the
- * terms, else lower; a rank-deficient fit drops a degree, and below degree 2
- * n is kept.  Refitted once in the frame of the first fit.  A fit tilting n
+ * 1/|q - v|^4, and beyond the first ring only chords within 25 degrees of
+ * the tangent plane (a height function over a wider cone is steep, and on
+ * coarse meshes the far rings spoil the fit: 10 degrees of error at
+ * 30-degree facets with them).  A ring whose kept chords point only some
+ * ways (their directions' moment matrix has an eigenvalue ratio below 0.3)
+ * ends the neighbourhood: on a coarse cylinder the cut keeps the flat axial
+ * direction and loses the curved one, 1.8 degrees of error at 50-degree
+ * facets where the first ring alone gives 0.75.  D is 4 when the points are at least 1.5 times the
+ * terms, else lower down to 2, which needs five points (the quadratic fit of
+ * one ring); a rank-deficient fit drops a degree, and below degree 2 n is
+ * kept.  Refitted once in the frame of the first fit.  A fit tilting n
  * by more than 30 degrees is not trusted: n is kept.
  */
-static void jet_normal(const ng_surface *s, const ng_index *pts, int n_pts,
-                       double n[3])
+static void jet_normal(const ng_surface *s, const ng_index *pts,
+                       const int *ring_end, double n[3])
 {
     for (int pass = 0; pass < 2; ++pass)
     {
@@ -486,20 +495,38 @@ static void jet_normal(const ng_surface *s, const ng_index *pts, int n_pts,
         double uwh[NG_JET_MAX_POINTS][3];
         int m = 0;
         ng_tangent_basis(n, t1, t2);
-        for (int j = 1; j < n_pts; ++j)
+        for (int ring = 0, j = 1; ring < NG_JET_RINGS; ++ring)
         {
-            double d[3];
-            ng_sub(s->points + 3*pts[j], p0, d);
-            double len = ng_norm(d), h = ng_dot(d, n);
-            if (fabs(h) > NG_JET_MAX_ELEVATION*len)
+            int first = m;
+            double ring_rho = 0, muu = 0, muw = 0, mww = 0;
+            for (; j < ring_end[ring]; ++j)
             {
-                continue;
+                double d[3];
+                ng_sub(s->points + 3*pts[j], p0, d);
+                double len = ng_norm(d), h = ng_dot(d, n);
+                if (ring > 0 && fabs(h) > NG_JET_MAX_ELEVATION*len)
+                {
+                    continue;
+                }
+                double u = ng_dot(d, t1), w = ng_dot(d, t2), uw2 = u*u + w*w;
+                uwh[m][0] = u;
+                uwh[m][1] = w;
+                uwh[m][2] = h;
+                muu += u*u/uw2;
+                muw += u*w/uw2;
+                mww += w*w/uw2;
+                ring_rho += len;
+                ++m;
             }
-            uwh[m][0] = ng_dot(d, t1);
-            uwh[m][1] = ng_dot(d, t2);
-            uwh[m][2] = h;
-            rho += len;
-            ++m;
+            /* the directions kept: eigenvalues of their moment matrix */
+            double mean = 0.5*(muu + mww);
+            double dev = sqrt(0.25*(muu - mww)*(muu - mww) + muw*muw);
+            if (ring > 0 && !(mean - dev >= NG_JET_MIN_SPREAD*(mean + dev)))
+            {
+                m = first;      /* only some directions left: stop here */
+                break;
+            }
+            rho += ring_rho;
         }
         if (m == 0)
         {
@@ -507,9 +534,13 @@ static void jet_normal(const ng_surface *s, const ng_index *pts, int n_pts,
         }
         rho /= m;
         int degree = 4;
-        while (degree >= 2 && 2*m < 3*jet_terms(degree))
+        while (degree > 2 && 2*m < 3*jet_terms(degree))
         {
             --degree;
+        }
+        if (m < jet_terms(2))
+        {
+            return;
         }
         int solved = 0;
         double x[NG_JET_MAX_TERMS];
@@ -574,12 +605,13 @@ static ng_status jet_normals(ng_surface *s, const size_t *start,
             {
                 continue; /* one fit per group: its root entry */
             }
-            int n_pts = jet_neighbourhood(s, start, entries, group, v, group[i],
-                                          NG_JET_RINGS, mark, stamp, pts);
+            int ring_end[NG_JET_RINGS];
+            jet_neighbourhood(s, start, entries, group, v, group[i],
+                              NG_JET_RINGS, mark, stamp, pts, ring_end);
             stamp += 2;
             double n[3];
             memcpy(n, s->corner_normals + 3*entries[i], sizeof n);
-            jet_normal(s, pts, n_pts, n);
+            jet_normal(s, pts, ring_end, n);
             for (size_t j = start[v]; j < start[v + 1]; ++j)
             {
                 if (group[j] == group[i])

@@ -6,6 +6,8 @@
 #include "Time.H"
 #include "triSurface.H"
 #include "nagataStlReader.H"
+#include "nagataFileNormals.H"
+#include "mergePoints.H"
 #include "OSspecific.H"
 #include "HashSet.H"
 
@@ -125,13 +127,13 @@ ng_surface_config Foam::nagataRigidSurface::readConfig(const dictionary& dict)
     );
     const ng_normal_weighting normals[] =
         {NG_NORMALS_JET, NG_NORMALS_ANGLE, NG_NORMALS_EQUAL, NG_NORMALS_AREA,
-         NG_NORMALS_MAX, NG_NORMALS_FIT};
+         NG_NORMALS_MAX, NG_NORMALS_FIT, NG_NORMALS_SUPPLIED};
     cfg.normals = normals
     [
         readChoice
         (
             dict, "pointNormals",
-            wordList({"jet", "angle", "equal", "area", "max", "fit"}), 0
+            wordList({"jet", "angle", "equal", "area", "max", "fit", "file"}), 0
         )
     ];
     cfg.feature_angle = readScalar(dict, "featureAngle", 60, 0, 180);
@@ -177,6 +179,44 @@ const Foam::nagataRigidSurface& Foam::nagataRigidSurface::New
     );
     surf->store();
     return *surf;
+}
+
+
+// Points closer than 1e-8 of the surface's size are one point (CAD exports
+// compute a vertex once per face, a few ulps apart, which leaves the
+// triangles unconnected): merged, with one warning giving the count.
+static Foam::triSurface withMergedPoints
+(
+    const Foam::triSurface& tri,
+    const Foam::fileName& file
+)
+{
+    using namespace Foam;
+    const pointField& pts = tri.points();
+    if (pts.empty())
+    {
+        return tri;
+    }
+    const scalar tol = 1e-8*mag(max(pts) - min(pts));
+    labelList pointMap;
+    pointField merged;
+    if (!mergePoints(pts, tol, false, pointMap, merged))
+    {
+        return tri;
+    }
+    List<labelledTri> tris(tri);
+    for (labelledTri& f : tris)
+    {
+        for (label k = 0; k < 3; ++k)
+        {
+            f[k] = pointMap[f[k]];
+        }
+    }
+    WarningInFunction
+        << "surface file " << file << ": merged " << pts.size() - merged.size()
+        << " point(s) closer than " << tol << " (1e-8 of the surface's size)"
+        << " to another" << endl;
+    return triSurface(tris, merged);
 }
 
 
@@ -280,7 +320,10 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
     }
     if (nagataStlReader::isStl(file))
     {
-        return withoutDegenerate(nagataStlReader::read(file, dict), file);
+        return withoutDegenerate
+        (
+            withMergedPoints(nagataStlReader::read(file, dict), file), file
+        );
     }
     // What OpenFOAM v1912's triSurface reads (checked on Debian's build;
     // its own message for others lists no extension at all)
@@ -323,7 +366,7 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
             << "keyword surface: the surface file " << file
             << " holds no triangles" << nl << exit(FatalIOError);
     }
-    return withoutDegenerate(tri, file);
+    return withoutDegenerate(withMergedPoints(tri, file), file);
 }
 
 
@@ -397,7 +440,21 @@ ng_surface* Foam::nagataRigidSurface::build
     in.points = coords.cdata();
     in.n_triangles = size_t(tri.size());
     in.triangles = tris.cdata();
-    in.point_normals = nullptr;
+    // pointNormals file: the file's own, matched by coordinates
+    List<double> normalCoords;
+    if (config.normals == NG_NORMALS_SUPPLIED)
+    {
+        const vectorField normals(nagataFileNormals::read(file, tri, dict));
+        normalCoords.setSize(3*normals.size());
+        forAll(normals, i)
+        {
+            for (direction c = 0; c < 3; ++c)
+            {
+                normalCoords[3*i + c] = normals[i][c];
+            }
+        }
+    }
+    in.point_normals = normalCoords.empty() ? nullptr : normalCoords.cdata();
 
     ng_surface_config cfg = config;
     cfg.orient_consistently = 1;

@@ -1,0 +1,270 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+\*---------------------------------------------------------------------------*/
+
+#include "nagataFileNormals.H"
+#include "IFstream.H"
+#include "IStringStream.H"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using Key = std::array<double, 3>;
+using NormalMap = std::map<Key, std::array<double, 3>>;
+
+[[noreturn]] void fail
+(
+    const Foam::dictionary& dict,
+    const Foam::fileName& file,
+    const std::string& what
+)
+{
+    FatalIOErrorInFunction(dict)
+        << "keyword pointNormals file: surface file " << file << ": "
+        << what.c_str() << Foam::nl << Foam::exit(Foam::FatalIOError);
+    std::abort();
+}
+
+
+// OBJ: the normal of each point from the vn its face corners name
+NormalMap readObj
+(
+    const Foam::fileName& file,
+    const Foam::dictionary& dict,
+    long& nConflicting
+)
+{
+    std::ifstream is(file.c_str());
+    std::vector<Key> points, normals;
+    std::vector<long> normalOf;
+    std::string line;
+    long lineNo = 0;
+    nConflicting = 0;
+    while (std::getline(is, line))
+    {
+        ++lineNo;
+        std::istringstream ls(line);
+        std::string tag;
+        ls >> tag;
+        if (tag == "v" || tag == "vn")
+        {
+            Key x;
+            if (!(ls >> x[0] >> x[1] >> x[2]))
+            {
+                fail(dict, file, "line " + std::to_string(lineNo) + ": '"
+                     + tag + "' needs three numbers");
+            }
+            (tag == "v" ? points : normals).push_back(x);
+            if (tag == "v")
+            {
+                normalOf.push_back(-1);
+            }
+        }
+        else if (tag == "f")
+        {
+            std::string corner;
+            while (ls >> corner)
+            {
+                const std::size_t a = corner.find('/');
+                const std::size_t b =
+                    a == std::string::npos ? a : corner.find('/', a + 1);
+                if (b == std::string::npos)
+                {
+                    continue;   // no normal index on this corner
+                }
+                long v = std::atol(corner.substr(0, a).c_str());
+                long n = std::atol(corner.substr(b + 1).c_str());
+                v = v < 0 ? long(points.size()) + v : v - 1;
+                n = n < 0 ? long(normals.size()) + n : n - 1;
+                if
+                (
+                    v < 0 || v >= long(points.size())
+                 || n < 0 || n >= long(normals.size())
+                )
+                {
+                    fail(dict, file, "line " + std::to_string(lineNo)
+                         + ": face corner '" + corner + "' names a vertex or"
+                         " normal that is not defined before it");
+                }
+                if (normalOf[v] < 0)
+                {
+                    normalOf[v] = n;
+                }
+                else if (normalOf[v] != n && normals[normalOf[v]] != normals[n])
+                {
+                    ++nConflicting;
+                }
+            }
+        }
+    }
+    if (normals.empty())
+    {
+        fail(dict, file, "it has no vertex normals (no 'vn' lines)");
+    }
+    NormalMap map;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+        if (normalOf[i] >= 0)
+        {
+            map.emplace(points[i], normals[normalOf[i]]);
+        }
+    }
+    return map;
+}
+
+
+// Legacy ASCII VTK: POINTS, then NORMALS or a FIELD array Normals in POINT_DATA
+NormalMap readVtk(const Foam::fileName& file, const Foam::dictionary& dict)
+{
+    std::ifstream is(file.c_str());
+    std::string line;
+    for (int i = 0; i < 3 && std::getline(is, line); ++i)
+    {
+        if (i == 2 && line.find("ASCII") == std::string::npos)
+        {
+            fail(dict, file, "normals are read from ASCII legacy VTK only");
+        }
+    }
+    std::vector<Key> points, normals;
+    std::string word;
+    const auto readTriples = [&](std::vector<Key>& out, long n, const char* what)
+    {
+        out.resize(std::size_t(n));
+        for (auto& x : out)
+        {
+            if (!(is >> x[0] >> x[1] >> x[2]))
+            {
+                fail(dict, file, std::string("fewer ") + what + " than announced");
+            }
+        }
+    };
+    long nPointData = -1;
+    while (is >> word)
+    {
+        if (word == "POINTS")
+        {
+            long n;
+            std::string type;
+            is >> n >> type;
+            readTriples(points, n, "points");
+        }
+        else if (word == "POINT_DATA")
+        {
+            is >> nPointData;
+        }
+        else if (word == "CELL_DATA")
+        {
+            nPointData = -1;
+        }
+        else if (nPointData >= 0 && word == "NORMALS")
+        {
+            std::string name, type;
+            is >> name >> type;
+            readTriples(normals, nPointData, "normals");
+            break;
+        }
+        else if (nPointData >= 0 && word == "Normals")
+        {
+            long components, n;
+            std::string type;
+            if ((is >> components >> n >> type) && components == 3)
+            {
+                readTriples(normals, n, "normals");
+                break;
+            }
+        }
+    }
+    if (normals.empty())
+    {
+        fail(dict, file, "it has no point normals (no NORMALS or Normals"
+             " array in its POINT_DATA)");
+    }
+    if (normals.size() != points.size())
+    {
+        fail(dict, file, "it has " + std::to_string(normals.size())
+             + " normals for " + std::to_string(points.size()) + " points");
+    }
+    NormalMap map;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+        map.emplace(points[i], normals[i]);
+    }
+    return map;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::vectorField Foam::nagataFileNormals::read
+(
+    const fileName& file,
+    const triSurface& tri,
+    const dictionary& dict
+)
+{
+    const word ext = file.ext();
+    long nConflicting = 0;
+    NormalMap map;
+    if (ext == "obj")
+    {
+        map = readObj(file, dict, nConflicting);
+    }
+    else if (ext == "vtk")
+    {
+        map = readVtk(file, dict);
+    }
+    else
+    {
+        fail(dict, file, "the format '." + ext + "' carries no vertex normals"
+             " that are read; use .obj (vn) or ASCII .vtk (NORMALS), or"
+             " another pointNormals");
+    }
+    const pointField& pts = tri.points();
+    vectorField normals(pts.size());
+    forAll(pts, i)
+    {
+        const auto it = map.find(Key{{pts[i].x(), pts[i].y(), pts[i].z()}});
+        if (it == map.end())
+        {
+            OStringStream os;
+            os << pts[i];
+            fail(dict, file, "point " + std::to_string(i) + " at "
+                 + os.str() + " has no normal in the file");
+        }
+        const vector n(it->second[0], it->second[1], it->second[2]);
+        if (!std::isfinite(n.x()) || !std::isfinite(n.y()) || !std::isfinite(n.z())
+         || !(mag(n) > 0))
+        {
+            OStringStream os;
+            os << pts[i];
+            fail(dict, file, "the normal of point " + std::to_string(i)
+                 + " at " + os.str() + " is zero or not finite");
+        }
+        normals[i] = n/mag(n);
+    }
+    if (nConflicting)
+    {
+        WarningInFunction
+            << "surface file " << file << ": " << nConflicting
+            << " face corners give their point another normal than an"
+            << " earlier face (a crease in the file's normals); each point"
+            << " keeps the first" << endl;
+    }
+    return normals;
+}
+
+
+// ************************************************************************* //
