@@ -587,6 +587,84 @@ check_bad_surface()
     return $ok
 }
 
+# pointNormals file (issue 12): the compressed tube's 13-facet tool written
+# as OBJ with its exact normals (vn) and as ASCII VTK (NORMALS) gives the
+# the same force from both, and from jet normals (exact on this strip); the
+# normals' errors name the file: none in an OBJ or a VTK, a face naming a
+# normal that is not there, a format without normals.  Points a few
+# ulps apart (a CAD export) are merged with a warning, same force.
+check_file_normals()
+{
+    cp -r "$top/tutorials/compressedTube" case && cd case && ./Allclean
+    mkdir -p constant/triSurface
+    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    # STL -> points (deduplicated by their text) and triangles
+    awk '$1 == "vertex" { k = $2 " " $3 " " $4; if (!(k in id)) { id[k] = ++np; p[np] = k }
+                          t[++nv] = id[k] }
+         END { print np, nv/3; for (i = 1; i <= np; i++) print p[i]
+               for (i = 1; i <= nv; i += 3) print t[i], t[i + 1], t[i + 2] }' good.stl > mesh.txt
+    awk 'NR == 1 { np = $1; next } NR <= np + 1 { r = sqrt($1^2 + $2^2)
+            printf "v %s %s %s\n", $1, $2, $3; n[NR - 1] = sprintf("vn %.17g %.17g 0", $1/r, $2/r); next }
+         NR == np + 2 { for (i = 1; i <= np; i++) print n[i] }
+         { printf "f %d//%d %d//%d %d//%d\n", $1, $1, $2, $2, $3, $3 }' mesh.txt > good.obj
+    grep -v '^vn' good.obj | sed 's|//[0-9]*||g' > noNormals.obj
+    awk 'NR == 1 { np = $1; nt = $2; print "# vtk DataFile Version 2.0\ntube\nASCII\nDATASET POLYDATA"
+                   printf "POINTS %d double\n", np; next }
+         NR <= np + 1 { print; r = sqrt($1^2 + $2^2); n[NR - 1] = sprintf("%.17g %.17g 0", $1/r, $2/r); next }
+         NR == np + 2 { printf "POLYGONS %d %d\n", nt, 4*nt }
+         { printf "3 %d %d %d\n", $1 - 1, $2 - 1, $3 - 1 }
+         END { printf "POINT_DATA %d\nNORMALS Normals double\n", np; for (i = 1; i <= np; i++) print n[i] }' \
+        mesh.txt > good.vtk
+    sed '/^POINT_DATA/,$d' good.vtk > noNormals.vtk
+    awk '/^vn/ { last = NR } { l[NR] = $0 } END { for (i = 1; i <= NR; i++) if (i != last) print l[i] }' \
+        good.obj > missingNormal.obj
+    # one vertex of the first facet a few ulps off its neighbours' copy
+    awk 'NR == 4 { printf "      vertex %.17g %s %s\n", $2*(1 + 1e-13), $3, $4; next } { print }' good.stl > nearPoints.stl
+    local ok=0 f ext
+    run()   # file, pointNormals: the force on the last line of the log's .dat
+    {
+        ext="${1##*.}"
+        cp "$1" constant/triSurface/rigidTube.$ext
+        foamDictionary -entry boundaryField.outer.surface -set rigidTube.$ext 0/D > /dev/null
+        foamDictionary -entry boundaryField.outer.pointNormals -set "$2" 0/D > /dev/null 2>&1 \
+            || foamDictionary -entry boundaryField.outer.pointNormals -add "$2" 0/D > /dev/null
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$1.$2 2>&1
+    }
+    for f in good.obj good.vtk
+    do
+        run $f file || { tail -n 20 log.$f.file; return 1; }
+        tail -n 1 postProcessing/contact/0/outer.dat > force.$f
+    done
+    run good.stl jet || return 1
+    tail -n 1 postProcessing/contact/0/outer.dat > force.jet
+    run nearPoints.stl jet || return 1
+    tail -n 1 postProcessing/contact/0/outer.dat > force.near
+    local forces
+    forces=$(paste -d' ' force.good.obj force.good.vtk force.jet force.near | awk '{
+            F = sqrt($2^2 + $3^2); n = split($0, a, " ")/4
+            Fv = sqrt(a[n + 2]^2 + a[n + 3]^2); Fj = sqrt(a[2*n + 2]^2 + a[2*n + 3]^2)
+            Fn = sqrt(a[3*n + 2]^2 + a[3*n + 3]^2)
+            printf "force with file normals: OBJ %.10g N, VTK %.10g N; jet %.10g N (%+.1e); near points merged %.10g N (%+.1e)", F, Fv, Fj, (Fj - F)/F, Fn, (Fn - Fj)/Fj
+            exit !(F > 1 && Fv == F && (Fj - F)^2 <= (1e-3*F)^2 && (Fn - Fj)^2 <= (1e-9*Fj)^2) }') \
+        || { echo "FAIL: $forces"; ok=1; }
+    grep -q "merged 1 point(s) closer than" log.nearPoints.stl.jet \
+        || { echo "FAIL: no warning about the merged point"; ok=1; }
+    run noNormals.obj file
+    expect_fatal log.noNormals.obj.file $? noNormals.obj "rigidTube.obj" "pointNormals file" "no vertex normals" || ok=1
+    run noNormals.vtk file
+    expect_fatal log.noNormals.vtk.file $? noNormals.vtk "rigidTube.vtk" "no point normals" || ok=1
+    run missingNormal.obj file
+    expect_fatal log.missingNormal.obj.file $? missingNormal.obj "rigidTube.obj" "names a vertex or normal that is not defined" || ok=1
+    run good.stl file
+    expect_fatal log.good.stl.file $? good.stl "rigidTube.stl" "carries no vertex normals" || ok=1
+    echo "e.g. $(grep -A1 -m1 FATAL log.missingNormal.obj.file | tail -n 1 | cut -c1-160)"
+    [ "$ok" = 0 ] && echo "$forces; 3 files missing normals and an STL stopped naming the file"
+    return $ok
+}
+
 # Partial contact (issue 3): a rigid cylinder (R = 50 mm, 40 facets of 1
 # degree, Nagata) pressed 0.1 mm into the top of a block (80 x 40 cells of
 # 0.5 mm): the contact edge lies inside the patch.  Both schemes must
