@@ -10,6 +10,7 @@
  * flat chord of the facet angle theta.
  */
 #include <stdlib.h>
+#include <string.h>
 
 #include "tests.h"
 
@@ -308,6 +309,111 @@ static void test_arc_model_sphere(void **state)
     }
 }
 
+/* A latitude-longitude sphere: n_lat bands (poles as single points with
+ * triangle fans), n_lon meridians, quads split in two; exact normals. */
+static ng_shape uv_sphere(int n_lat, int n_lon)
+{
+    ng_shape m;
+    m.n_points = (size_t)(n_lat - 1)*n_lon + 2;
+    m.n_triangles = 2*(size_t)n_lon*(n_lat - 1);
+    m.points = malloc(3*m.n_points*sizeof *m.points);
+    m.normals = malloc(3*m.n_points*sizeof *m.normals);
+    m.triangles = malloc(3*m.n_triangles*sizeof *m.triangles);
+    size_t p = 0, t = 0;
+    double north[3] = {0, 0, 1}, south[3] = {0, 0, -1};
+    memcpy(m.points + 3*p++, north, sizeof north);
+    for (int i = 1; i < n_lat; ++i)
+    {
+        for (int j = 0; j < n_lon; ++j)
+        {
+            double th = TEST_PI*i/n_lat, ph = 2*TEST_PI*j/n_lon;
+            double x[3] = {sin(th)*cos(ph), sin(th)*sin(ph), cos(th)};
+            memcpy(m.points + 3*p++, x, sizeof x);
+        }
+    }
+    memcpy(m.points + 3*p++, south, sizeof south);
+    memcpy(m.normals, m.points, 3*m.n_points*sizeof *m.points);
+    const ng_index last = (ng_index)(m.n_points - 1);
+    for (int j = 0; j < n_lon; ++j)
+    {
+        ng_index a = 1 + j, b = 1 + (j + 1)%n_lon;
+        ng_index fan[3] = {0, a, b};
+        memcpy(m.triangles + 3*t++, fan, sizeof fan);
+        ng_index c = (ng_index)(1 + (n_lat - 2)*n_lon + j);
+        ng_index d = (ng_index)(1 + (n_lat - 2)*n_lon + (j + 1)%n_lon);
+        ng_index fan2[3] = {last, d, c};
+        memcpy(m.triangles + 3*t++, fan2, sizeof fan2);
+    }
+    for (int i = 1; i < n_lat - 1; ++i)
+    {
+        for (int j = 0; j < n_lon; ++j)
+        {
+            ng_index a = (ng_index)(1 + (i - 1)*n_lon + j);
+            ng_index b = (ng_index)(1 + (i - 1)*n_lon + (j + 1)%n_lon);
+            ng_index c = (ng_index)(1 + i*n_lon + (j + 1)%n_lon);
+            ng_index d = (ng_index)(1 + i*n_lon + j);
+            ng_index t1[3] = {a, d, c}, t2[3] = {a, c, b};
+            memcpy(m.triangles + 3*t++, t1, sizeof t1);
+            memcpy(m.triangles + 3*t++, t2, sizeof t2);
+        }
+    }
+    return m;
+}
+
+static void test_guard_on_smooth_meshes(void **state)
+{
+    (void)state;
+    /* the nearly-parallel-normals guard must not straighten the edges of a
+     * smooth surface: count the edges it limits and the deviation that
+     * leaves, per normal estimator, on a latitude-longitude sphere (its
+     * polar fans: 96 triangles round a point) and an irregular cylinder */
+    ng_shape uv = uv_sphere(60, 96);
+    ng_shape cyl = cylinder(48, 1);
+    ng_normal_weighting kinds[4] = {NG_NORMALS_JET, NG_NORMALS_ANGLE, NG_NORMALS_MAX,
+                                    NG_NORMALS_SUPPLIED};
+    const char *names[4] = {"jet", "angle", "max", "exact"};
+    size_t guarded_jet[2] = {0, 0}, edges[2] = {0, 0};
+    double error_jet[2] = {0, 0}, error_exact[2] = {0, 0};
+    for (int k = 0; k < 4; ++k)
+    {
+        ng_surface *a = build(&uv, NG_MODEL_NAGATA, kinds[k]);
+        ng_surface *b = build(&cyl, NG_MODEL_NAGATA, kinds[k]);
+        size_t ga = ng_surface_get_info(a)->n_guarded_edges;
+        size_t gb = ng_surface_get_info(b)->n_guarded_edges;
+        double ea = test_max_error(a, test_sphere_gap, 1, 8);
+        double eb = surface_error(&cyl, NG_MODEL_NAGATA, kinds[k], test_cylinder_gap, 1);
+        REPORT("guard, %s normals: lat-long sphere %zu of %zu edges guarded, error %.2e R; "
+               "irregular cylinder (7.5 deg) %zu of %zu guarded, error %.2e R", names[k], ga,
+               ng_surface_get_info(a)->n_edges, ea, gb, ng_surface_get_info(b)->n_edges, eb);
+        if (kinds[k] == NG_NORMALS_JET)
+        {
+            guarded_jet[0] = ga;
+            guarded_jet[1] = gb;
+            edges[0] = ng_surface_get_info(a)->n_edges;
+            edges[1] = ng_surface_get_info(b)->n_edges;
+            error_jet[0] = ea;
+            error_jet[1] = eb;
+        }
+        if (kinds[k] == NG_NORMALS_SUPPLIED)
+        {
+            error_exact[0] = ea;
+            error_exact[1] = eb;
+        }
+        ng_surface_destroy(a);
+        ng_surface_destroy(b);
+    }
+    /* with the default normals the guard acts on few edges (measured: 0 and
+     * 1%, against 24% with angle normals on the cylinder), and where it
+     * acts the surface stays as close as with exact normals (measured 1.0x
+     * and 1.2x): it does not facet a smooth region */
+    assert_true(guarded_jet[0] <= edges[0]/50);
+    assert_true(guarded_jet[1] <= edges[1]/50);
+    assert_true(error_jet[0] <= 1.5*error_exact[0]);
+    assert_true(error_jet[1] <= 1.5*error_exact[1]);
+    ng_shape_free(&uv);
+    ng_shape_free(&cyl);
+}
+
 int run_normals_tests(void)
 {
     const struct CMUnitTest tests[] = {
@@ -317,6 +423,7 @@ int run_normals_tests(void)
         cmocka_unit_test(test_arc_edges_follow_circles),
         cmocka_unit_test(test_arc_model_surfaces),
         cmocka_unit_test(test_arc_model_sphere),
+        cmocka_unit_test(test_guard_on_smooth_meshes),
     };
     return cmocka_run_group_tests_name("normals", tests, NULL, NULL);
 }
