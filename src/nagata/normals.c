@@ -386,18 +386,20 @@ static int least_squares(double *A, double *b, int m, int n, double *x)
  * The points of the smooth side of a corner group out to `rings` rings:
  * starting from the group's triangles, every point of a triangle in the set
  * adds the triangles of its own group that holds one of them, so a ring
- * never crosses a crease.  mark[t] == stamp flags triangles in the set;
+ * never crosses a crease.  mark[t] == stamp flags triangles in the set,
+ * point_mark[p] == stamp points already listed;
  * pts[0] is v, ring k (from 1) ends at pts[ring_end[k - 1]].  Returns the
  * number of points (at most NG_JET_MAX_POINTS).
  */
 static int jet_neighbourhood(const ng_surface *s, const size_t *start,
                              const size_t *entries, const ng_index *group,
                              size_t v, ng_index root, int rings,
-                             size_t *mark, size_t stamp, ng_index *pts,
-                             int *ring_end)
+                             size_t *mark, size_t *point_mark, size_t stamp,
+                             ng_index *pts, int *ring_end)
 {
     int n = 1, done = 0;
     pts[0] = (ng_index)v;
+    point_mark[v] = stamp;
     for (size_t i = start[v]; i < start[v + 1]; ++i)
     {
         if (group[i] == root)
@@ -422,9 +424,11 @@ static int jet_neighbourhood(const ng_surface *s, const size_t *start,
                 for (int k = 0; k < 3; ++k)
                 {
                     ng_index r = s->tris[3*t + k];
-                    int seen = 0;
-                    for (int j = 0; j < n && !seen; ++j) seen = pts[j] == r;
-                    if (!seen && n < NG_JET_MAX_POINTS) pts[n++] = r;
+                    if (point_mark[r] != stamp && n < NG_JET_MAX_POINTS)
+                    {
+                        point_mark[r] = stamp;
+                        pts[n++] = r;
+                    }
                 }
             }
         }
@@ -552,13 +556,14 @@ static void jet_normal(const ng_surface *s, const ng_index *pts,
             {
                 double u = uwh[j][0]/rho, w = uwh[j][1]/rho, h = uwh[j][2]/rho;
                 double sw = 1/(u*u + w*w + h*h); /* squared: 1/|q - v|^4 */
-                double *row = A + j*nt;
+                double *row = A + j*nt, pu[5] = {1, u, u*u, u*u*u, u*u*u*u};
+                double pw[5] = {1, w, w*w, w*w*w, w*w*w*w};
                 int c = 0;
                 for (int k = 1; k <= degree; ++k)
                 {
                     for (int i = 0; i <= k; ++i)
                     {
-                        row[c++] = sw*pow(u, k - i)*pow(w, i);
+                        row[c++] = sw*pu[k - i]*pw[i];
                     }
                 }
                 b[j] = sw*h;
@@ -587,10 +592,12 @@ static ng_status jet_normals(ng_surface *s, const size_t *start,
                              const size_t *entries, const ng_index *group)
 {
     size_t *mark = calloc(s->n_tris, sizeof *mark);
+    size_t *point_mark = calloc(s->n_points, sizeof *point_mark);
     double *jet = malloc(3*3*s->n_tris*sizeof *jet);
-    if (!mark || !jet)
+    if (!mark || !point_mark || !jet)
     {
         free(mark);
+        free(point_mark);
         free(jet);
         return NG_ERR_NOMEM;
     }
@@ -607,7 +614,7 @@ static ng_status jet_normals(ng_surface *s, const size_t *start,
             }
             int ring_end[NG_JET_RINGS];
             jet_neighbourhood(s, start, entries, group, v, group[i],
-                              NG_JET_RINGS, mark, stamp, pts, ring_end);
+                              NG_JET_RINGS, mark, point_mark, stamp, pts, ring_end);
             stamp += 2;
             double n[3];
             memcpy(n, s->corner_normals + 3*entries[i], sizeof n);
@@ -623,6 +630,7 @@ static ng_status jet_normals(ng_surface *s, const size_t *start,
     }
     memcpy(s->corner_normals, jet, 3*3*s->n_tris*sizeof *jet);
     free(mark);
+    free(point_mark);
     free(jet);
     return NG_OK;
 }
