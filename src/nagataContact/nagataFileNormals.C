@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "nagataFileNormals.H"
+#include "nagataVtpReader.H"
 #include "IFstream.H"
 #include "IStringStream.H"
 
@@ -226,11 +227,26 @@ Foam::vectorField Foam::nagataFileNormals::read
     {
         map = readVtk(file, dict);
     }
+    else if (nagataVtpReader::isVtp(file))
+    {
+        const nagataVtpReader::surface vtp(nagataVtpReader::read(file, dict));
+        if (vtp.normals.empty())
+        {
+            fail(dict, file, "it has no point normals (no 3-component Normals"
+                 " array in its PointData)");
+        }
+        forAll(vtp.points, i)
+        {
+            const point& x = vtp.points[i];
+            const vector& n = vtp.normals[i];
+            map.emplace(Key{{x.x(), x.y(), x.z()}}, std::array<double, 3>{{n.x(), n.y(), n.z()}});
+        }
+    }
     else
     {
         fail(dict, file, "the format '." + ext + "' carries no vertex normals"
-             " that are read; use .obj (vn) or ASCII .vtk (NORMALS), or"
-             " another pointNormals");
+             " that are read; use .obj (vn), ASCII .vtk (NORMALS) or .vtp"
+             " (Normals), or another pointNormals");
     }
     const pointField& pts = tri.points();
     vectorField normals(pts.size());

@@ -6,9 +6,10 @@ Namespace
 
 Description
     The vertex normals a surface file carries, for pointNormals file: OBJ
-    vertex normals (vn, referenced by the faces' v//vn or v/vt/vn corners)
-    and legacy ASCII VTK point data (NORMALS, or a 3-component FIELD array
-    named Normals).  They are matched to the surface's points by their exact
+    vertex normals (vn, referenced by the faces' v//vn or v/vt/vn corners),
+    legacy ASCII VTK point data (NORMALS, or a 3-component FIELD array
+    named Normals) and VTK XML PolyData point data (.vtp: the Normals
+    array, nagataVtpReader).  They are matched to the surface's points by their exact
     coordinates, so the reader's numbering and the merging of points do not
     matter.
 

@@ -7,6 +7,7 @@
 #include "triSurface.H"
 #include "nagataStlReader.H"
 #include "nagataFileNormals.H"
+#include "nagataVtpReader.H"
 #include "mergePoints.H"
 #include "OSspecific.H"
 #include "HashSet.H"
@@ -325,6 +326,20 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
             withMergedPoints(nagataStlReader::read(file, dict), file), file
         );
     }
+    if (nagataVtpReader::isVtp(file))
+    {
+        const nagataVtpReader::surface vtp(nagataVtpReader::read(file, dict));
+        if (vtp.triangles.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "keyword surface: the surface file " << file
+                << " holds no triangles" << nl << exit(FatalIOError);
+        }
+        return withoutDegenerate
+        (
+            withMergedPoints(triSurface(vtp.triangles, vtp.points), file), file
+        );
+    }
     // What OpenFOAM v1912's triSurface reads (checked on Debian's build;
     // its own message for others lists no extension at all)
     const wordList readable({"obj", "vtk", "off", "gts", "ftr", "ac", "nas", "tri"});
@@ -333,9 +348,9 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
         FatalIOErrorInFunction(dict)
             << "surface file " << file << ": the format '." << file.ext()
             << "' is not read. Readable: .stl (ASCII or binary, the extension"
-            << " in any case), .stlb, and in lower case .obj, .vtk (legacy;"
-            << " ParaView writes it from a .vtp), .off, .gts, .ftr, .ac, .nas,"
-            << " .tri" << nl << exit(FatalIOError);
+            << " in any case), .stlb, .vtp (VTK XML PolyData), and in lower"
+            << " case .obj, .vtk (legacy), .off, .gts, .ftr, .ac, .nas, .tri"
+            << nl << exit(FatalIOError);
     }
 
     // The reader's own errors (a syntax error, a non-number), caught to say

@@ -109,7 +109,9 @@ public:
         );
 
         //- Read a surface file: STL (any case of the extension) in double
-        //- precision by nagataStlReader, other formats by OpenFOAM's
+        //- precision by nagataStlReader, VTP by nagataVtpReader (points
+        //- closer than 1e-8 of the size merged, zero-area and duplicate
+        //- triangles dropped, each with a warning), other formats by OpenFOAM's
         //- triSurface reader; a missing, empty or unreadable file stops with
         //- a FatalIOError naming it (dict gives the context)
         static triSurface readFile

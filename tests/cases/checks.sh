@@ -589,16 +589,15 @@ check_bad_surface()
     expect inf.stl "could not be read" "line 4" "inf"
     expect nanBinary.stl "triangle 0" "non-finite coordinate"
     expect nonManifold.stl "more than two triangles" "triangle 26 (" "meets triangle"
-    # a format triSurface does not read: the message lists those it does
-    surfaceConvert good.stl good.vtp > log.vtp 2>&1 || return 1
-    cp good.vtp constant/triSurface/rigidTube.vtp
-    foamDictionary -entry boundaryField.outer.surface -set rigidTube.vtp 0/D > /dev/null
+    # a format that is not read: the message lists those that are
+    cp good.stl constant/triSurface/rigidTube.ply
+    foamDictionary -entry boundaryField.outer.surface -set rigidTube.ply 0/D > /dev/null
     rm -rf 1 postProcessing
-    solidDisplacementFoam > log.vtp 2>&1
-    local vtpStatus=$?
+    solidDisplacementFoam > log.ply 2>&1
+    local plyStatus=$?
     n=$((n + 1))
-    expect_fatal log.vtp $vtpStatus vtp "rigidTube.vtp" "format '.vtp' is not read" "Readable: .stl" ".obj" || ok=1
-    echo "good.vtp: $(grep -A1 -m1 'FATAL' log.vtp | tail -n 1 | cut -c1-160)"
+    expect_fatal log.ply $plyStatus ply "rigidTube.ply" "format '.ply' is not read" "Readable: .stl" ".vtp" ".obj" || ok=1
+    echo "good.ply: $(grep -A1 -m1 'FATAL' log.ply | tail -n 1 | cut -c1-160)"
     foamDictionary -entry boundaryField.outer.surface -set rigidTube.stl 0/D > /dev/null
 
     # repaired orientation, and the same force as the clean surface
@@ -713,6 +712,70 @@ check_file_normals()
     expect_fatal log.good.stl.file $? good.stl "rigidTube.stl" "carries no vertex normals" || ok=1
     echo "e.g. $(grep -A1 -m1 FATAL log.missingNormal.obj.file | tail -n 1 | cut -c1-160)"
     [ "$ok" = 0 ] && echo "$forces; 3 files missing normals and an STL stopped naming the file"
+    return $ok
+}
+
+# VTK XML PolyData (issue 12): the compressed tube's 13-facet tool written by
+# tests/cases/vtpSurfaces/writeVtp.c in every encoding nagataVtpReader reads
+# (ascii; binary as VTK writes it, header and data apart, and as OpenFOAM
+# does, in one stream; appended raw and base64; each with UInt32 and UInt64
+# headers, plain and zlib-compressed; Float64 points) gives exactly the
+# force of the STL, also with pointNormals file from its Normals array (the
+# jet normals' force: exact on this strip); OpenFOAM's own .vtp (Float32
+# points) within 1e-5; a truncated file stops naming it.
+check_vtp_surfaces()
+{
+    cp -r "$top/tutorials/compressedTube" case && cp writeVtp.c case/ && cd case && ./Allclean
+    mkdir -p constant/triSurface
+    gcc -O2 -std=gnu11 -o writeVtp writeVtp.c -lz -lm || { echo "FAIL: writeVtp does not build"; return 1; }
+    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
+    awk '$1 == "vertex" { k = $2 " " $3 " " $4; if (!(k in id)) { id[k] = ++np; p[np] = k }
+                          t[++nv] = id[k] }
+         END { print np, nv/3; for (i = 1; i <= np; i++) print p[i]
+               for (i = 1; i <= nv; i += 3) print t[i], t[i + 1], t[i + 2] }' good.stl > mesh.txt
+    blockMesh > log.blockMesh 2>&1 || return 1
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    foamDictionary -entry boundaryField.outer.pointNormals -add jet 0/D > /dev/null
+    force()     # file pointNormals: the force's x and y on the last line
+    {
+        local ext="${1##*.}"
+        cp "$1" constant/triSurface/rigidTube.$ext
+        foamDictionary -entry boundaryField.outer.surface -set rigidTube.$ext 0/D > /dev/null
+        foamDictionary -entry boundaryField.outer.pointNormals -set "$2" 0/D > /dev/null
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$1.$2 2>&1 || { tail -n 8 log.$1.$2 1>&2; return 1; }
+        tail -n 1 postProcessing/contact/0/outer.dat | awk '{ printf "%.12g %.12g", $2, $3 }'
+    }
+    local ok=0 ref f h z got n=0
+    ref=$(force good.stl jet) || return 1
+    for f in ascii binary joint raw base64
+    do
+        for h in UInt32 UInt64
+        do
+            for z in 0 1
+            do
+                ./writeVtp mesh.txt $f-$h-$z.vtp $f $h $z || { echo "FAIL: writeVtp $f $h $z"; return 1; }
+                got=$(force $f-$h-$z.vtp jet) || { echo "FAIL: $f-$h-$z.vtp"; ok=1; continue; }
+                [ "$got" = "$ref" ] || { echo "FAIL: $f-$h-$z.vtp force $got, STL $ref"; ok=1; }
+                n=$((n + 1))
+            done
+        done
+    done
+    got=$(force raw-UInt64-1.vtp file) || return 1
+    [ "$got" = "$ref" ] || { echo "FAIL: pointNormals file from raw-UInt64-1.vtp: force $got, jet on the STL $ref"; ok=1; }
+    surfaceConvert good.stl foam.vtp > log.surfaceConvert 2>&1 || return 1
+    got=$(force foam.vtp jet) || return 1
+    awk -v a="$got" -v b="$ref" 'BEGIN { split(a, x, " "); split(b, y, " ")
+            d = sqrt((x[1] - y[1])^2 + (x[2] - y[2])^2)/sqrt(y[1]^2 + y[2]^2)
+            printf "OpenFOAM'"'"'s own .vtp (Float32 points): force %.3e from the STL'"'"'s; ", d
+            exit !(d < 1e-5) }' || ok=1
+    head -c 2000 raw-UInt64-1.vtp > truncated.vtp
+    cp truncated.vtp constant/triSurface/rigidTube.vtp
+    rm -rf 1 postProcessing
+    solidDisplacementFoam > log.truncated 2>&1
+    expect_fatal log.truncated $? truncated.vtp "rigidTube.vtp" || ok=1
+    echo "truncated.vtp: $(grep -A1 -m1 FATAL log.truncated | tail -n 1 | cut -c1-120)"
+    [ "$ok" = 0 ] && echo "$n encodings give the STL's force $ref exactly, also with pointNormals file; a truncated file stops naming it"
     return $ok
 }
 

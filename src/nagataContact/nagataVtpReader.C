@@ -1,0 +1,479 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+\*---------------------------------------------------------------------------*/
+
+#include "nagataVtpReader.H"
+
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+#include <strings.h>
+#include <utility>
+#include <vector>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+[[noreturn]] void fail
+(
+    const Foam::dictionary& dict,
+    const Foam::fileName& file,
+    const std::string& what
+)
+{
+    FatalIOErrorInFunction(dict)
+        << "surface file " << file << ": " << what.c_str() << Foam::nl
+        << Foam::exit(Foam::FatalIOError);
+    std::abort();
+}
+
+
+// One XML start tag: its name, attributes and where its content begins
+struct tag
+{
+    std::string name;
+    std::map<std::string, std::string> attributes;
+    std::size_t contentBegin = std::string::npos;
+
+    std::string get(const std::string& key, const std::string& def = "") const
+    {
+        const auto it = attributes.find(key);
+        return it == attributes.end() ? def : it->second;
+    }
+};
+
+
+// The next start tag named name at or after pos (npos: none)
+tag findTag(const std::string& text, const std::string& name, std::size_t pos)
+{
+    tag t;
+    for (;;)
+    {
+        pos = text.find("<" + name, pos);
+        if (pos == std::string::npos)
+        {
+            return t;
+        }
+        const char next = text[pos + 1 + name.size()];
+        if (next == ' ' || next == '>' || next == '/' || next == '\n' || next == '\t')
+        {
+            break;
+        }
+        ++pos;
+    }
+    const std::size_t end = text.find('>', pos);
+    std::size_t i = pos + 1 + name.size();
+    while (i < end)
+    {
+        while (i < end && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+        const std::size_t eq = text.find('=', i);
+        if (eq == std::string::npos || eq > end) break;
+        std::string key = text.substr(i, eq - i);
+        while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
+        std::size_t q = eq + 1;
+        while (q < end && std::isspace(static_cast<unsigned char>(text[q]))) ++q;
+        const char quote = text[q];
+        const std::size_t close = text.find(quote, q + 1);
+        if (close == std::string::npos || close > end) break;
+        t.attributes[key] = text.substr(q + 1, close - q - 1);
+        i = close + 1;
+    }
+    t.name = name;
+    t.contentBegin = end + 1;
+    return t;
+}
+
+
+std::string base64Decode(const char* s, std::size_t n)
+{
+    static int table[256];
+    static bool ready = false;
+    if (!ready)
+    {
+        const char* a =
+            "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        for (int& v : table) v = -1;
+        for (int i = 0; i < 64; ++i) table[static_cast<unsigned char>(a[i])] = i;
+        ready = true;
+    }
+    std::string out;
+    unsigned value = 0;
+    int bits = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const int v = table[static_cast<unsigned char>(s[i])];
+        if (v < 0)
+        {
+            continue;   // whitespace, padding
+        }
+        value = (value << 6) | unsigned(v);
+        bits += 6;
+        if (bits >= 8)
+        {
+            bits -= 8;
+            out.push_back(char((value >> bits) & 0xff));
+        }
+    }
+    return out;
+}
+
+
+// Number of base64 characters, whitespace skipped, that encode n bytes
+// (padded), counted from s: the position after them
+std::size_t base64Skip(const char* s, std::size_t avail, std::size_t nBytes)
+{
+    const std::size_t chars = 4*((nBytes + 2)/3);
+    std::size_t seen = 0, i = 0;
+    for (; i < avail && seen < chars; ++i)
+    {
+        if (!std::isspace(static_cast<unsigned char>(s[i]))) ++seen;
+    }
+    return i;
+}
+
+
+struct reader
+{
+    const Foam::fileName& file;
+    const Foam::dictionary& dict;
+    std::string text;
+    std::size_t headerBytes = 4;
+
+    reader(const Foam::fileName& f, const Foam::dictionary& d, std::string t)
+    :
+        file(f), dict(d), text(std::move(t))
+    {}
+    bool zlib = false;
+    std::size_t appended = std::string::npos;   // first byte after '_'
+    bool appendedBase64 = false;
+
+    std::uint64_t headerInt(const std::string& bytes, std::size_t i) const
+    {
+        if (bytes.size() < (i + 1)*headerBytes)
+        {
+            fail(dict, file, "a binary array is shorter than its header");
+        }
+        if (headerBytes == 4)
+        {
+            std::uint32_t v;
+            std::memcpy(&v, bytes.data() + 4*i, 4);
+            return v;
+        }
+        std::uint64_t v;
+        std::memcpy(&v, bytes.data() + 8*i, 8);
+        return v;
+    }
+
+    // The raw bytes of a binary array from its encoded form at s (avail
+    // characters or bytes), base64 or raw.  VTK encodes the header and the
+    // data as two base64 streams (the header's padded with '='), OpenFOAM
+    // as one: told apart by that padding.
+    std::string decode(const char* s, std::size_t avail, bool base64) const
+    {
+        // the bytes [from, from + n) of the stream that starts at s
+        const auto bytesAt = [&](std::size_t from, std::size_t n) -> std::string
+        {
+            if (!base64)
+            {
+                if (from + n > avail) fail(dict, file, "a binary array is truncated");
+                return std::string(s + from, n);
+            }
+            const std::size_t used = base64Skip(s, avail, from + n);
+            std::string all = base64Decode(s, used);
+            if (all.size() < from + n) fail(dict, file, "a binary array is truncated");
+            return all.substr(from, n);
+        };
+        // the header's bytes H known: where the data's own stream starts
+        std::size_t dataChars = 0;
+        const auto split = [&](std::size_t H) -> bool
+        {
+            if (!base64 || H % 3 == 0) return false;
+            const std::size_t end = base64Skip(s, avail, H);
+            if (end == 0 || s[end - 1] != '=') return false;
+            dataChars = end;
+            return true;
+        };
+        std::size_t H = headerBytes;
+        std::vector<std::size_t> sizes;
+        std::size_t blockSize = 0, lastSize = 0, D = 0;
+        if (!zlib)
+        {
+            D = std::size_t(headerInt(bytesAt(0, headerBytes), 0));
+        }
+        else
+        {
+            const std::string first = bytesAt(0, 3*headerBytes);
+            const std::size_t nBlocks = std::size_t(headerInt(first, 0));
+            blockSize = std::size_t(headerInt(first, 1));
+            lastSize = std::size_t(headerInt(first, 2));
+            H = (3 + nBlocks)*headerBytes;
+            const std::string head = bytesAt(0, H);
+            for (std::size_t b = 0; b < nBlocks; ++b)
+            {
+                sizes.push_back(std::size_t(headerInt(head, 3 + b)));
+                D += sizes.back();
+            }
+        }
+        std::string data;
+        if (split(H))
+        {
+            const std::string all = base64Decode(s + dataChars, base64Skip(s + dataChars, avail - dataChars, D));
+            if (all.size() < D) fail(dict, file, "a binary array is truncated");
+            data = all.substr(0, D);
+        }
+        else
+        {
+            data = bytesAt(H, D);
+        }
+        if (!zlib)
+        {
+            return data;
+        }
+        std::string out;
+        std::size_t at = 0;
+        for (std::size_t b = 0; b < sizes.size(); ++b)
+        {
+            uLongf size = uLongf(b + 1 == sizes.size() && lastSize ? lastSize : blockSize);
+            std::string block(size, '\0');
+            if
+            (
+                uncompress
+                (
+                    reinterpret_cast<Bytef*>(&block[0]), &size,
+                    reinterpret_cast<const Bytef*>(data.data() + at), uLong(sizes[b])
+                ) != Z_OK
+            )
+            {
+                fail(dict, file, "a zlib-compressed array does not inflate");
+            }
+            block.resize(size);
+            out += block;
+            at += sizes[b];
+        }
+        return out;
+    }
+
+    // The values of a DataArray as doubles
+    std::vector<double> values(const tag& array) const
+    {
+        const std::string type = array.get("type");
+        const std::string format = array.get("format", "ascii");
+        std::vector<double> out;
+        if (format == "ascii")
+        {
+            const std::size_t end = text.find("</DataArray>", array.contentBegin);
+            std::istringstream is(text.substr(array.contentBegin, end - array.contentBegin));
+            double x;
+            while (is >> x) out.push_back(x);
+            return out;
+        }
+        std::string bytes;
+        if (format == "binary")
+        {
+            const std::size_t end = text.find("</DataArray>", array.contentBegin);
+            bytes = decode(text.data() + array.contentBegin, end - array.contentBegin, true);
+        }
+        else if (format == "appended")
+        {
+            if (appended == std::string::npos)
+            {
+                fail(dict, file, "an appended array but no AppendedData");
+            }
+            const std::size_t offset = std::strtoull(array.get("offset", "0").c_str(), nullptr, 10);
+            if (appended + offset > text.size())
+            {
+                fail(dict, file, "an appended array's offset is beyond the file");
+            }
+            bytes = decode
+            (
+                text.data() + appended + offset, text.size() - appended - offset,
+                appendedBase64
+            );
+        }
+        else
+        {
+            fail(dict, file, "DataArray format '" + format + "' is not known");
+        }
+        if (type == "Float32") convert<float>(bytes, out);
+        else if (type == "Float64") convert<double>(bytes, out);
+        else if (type == "Int8") convert<std::int8_t>(bytes, out);
+        else if (type == "UInt8") convert<std::uint8_t>(bytes, out);
+        else if (type == "Int16") convert<std::int16_t>(bytes, out);
+        else if (type == "UInt16") convert<std::uint16_t>(bytes, out);
+        else if (type == "Int32") convert<std::int32_t>(bytes, out);
+        else if (type == "UInt32") convert<std::uint32_t>(bytes, out);
+        else if (type == "Int64") convert<std::int64_t>(bytes, out);
+        else if (type == "UInt64") convert<std::uint64_t>(bytes, out);
+        else fail(dict, file, "DataArray type '" + type + "' is not known");
+        return out;
+    }
+
+    template<class T>
+    static void convert(const std::string& bytes, std::vector<double>& out)
+    {
+        const std::size_t n = bytes.size()/sizeof(T);
+        out.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            T v;
+            std::memcpy(&v, bytes.data() + i*sizeof(T), sizeof(T));
+            out[i] = double(v);
+        }
+    }
+
+    // The DataArray named name inside the section starting at begin (up to
+    // its closing tag), or the first one when name is empty
+    tag array(std::size_t begin, const std::string& section, const std::string& name) const
+    {
+        const std::size_t end = text.find("</" + section + ">", begin);
+        for (tag t = findTag(text, "DataArray", begin);
+             t.contentBegin != std::string::npos && t.contentBegin < end;
+             t = findTag(text, "DataArray", t.contentBegin))
+        {
+            if (name.empty() || t.get("Name") == name)
+            {
+                return t;
+            }
+        }
+        return tag();
+    }
+};
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+bool Foam::nagataVtpReader::isVtp(const fileName& file)
+{
+    return strcasecmp(file.ext().c_str(), "vtp") == 0;
+}
+
+
+Foam::nagataVtpReader::surface Foam::nagataVtpReader::read
+(
+    const fileName& file,
+    const dictionary& dict
+)
+{
+    std::ifstream is(file, std::ios::binary);
+    reader r
+    (
+        file, dict,
+        std::string
+        (
+            (std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>()
+        )
+    );
+    const tag root = findTag(r.text, "VTKFile", 0);
+    if (root.contentBegin == std::string::npos || root.get("type") != "PolyData")
+    {
+        fail(dict, file, "not a VTK XML PolyData file (no <VTKFile type=\"PolyData\">)");
+    }
+    if (root.get("byte_order", "LittleEndian") != "LittleEndian")
+    {
+        fail(dict, file, "big-endian data is not read");
+    }
+    r.headerBytes = root.get("header_type", "UInt32") == "UInt64" ? 8 : 4;
+    const std::string compressor = root.get("compressor");
+    r.zlib = compressor == "vtkZLibDataCompressor";
+    if (!compressor.empty() && !r.zlib)
+    {
+        fail(dict, file, "compressor " + compressor + " is not read (only vtkZLibDataCompressor)");
+    }
+    const tag appended = findTag(r.text, "AppendedData", 0);
+    if (appended.contentBegin != std::string::npos)
+    {
+        r.appended = r.text.find('_', appended.contentBegin);
+        r.appended += r.appended == std::string::npos ? 0 : 1;
+        r.appendedBase64 = appended.get("encoding", "raw") == "base64";
+    }
+    const tag piece = findTag(r.text, "Piece", root.contentBegin);
+    const tag points = findTag(r.text, "Points", piece.contentBegin);
+    const tag polys = findTag(r.text, "Polys", piece.contentBegin);
+    if (piece.contentBegin == std::string::npos || points.contentBegin == std::string::npos)
+    {
+        fail(dict, file, "no <Piece> with <Points>");
+    }
+    const long nPointsRead = std::atol(piece.get("NumberOfPoints", "0").c_str());
+    if (nPointsRead < 0 || nPointsRead > long(labelMax/3))
+    {
+        fail(dict, file, "NumberOfPoints " + std::to_string(nPointsRead) + " is out of range");
+    }
+    const label nPoints = label(nPointsRead);
+    const std::vector<double> x = r.values(r.array(points.contentBegin, "Points", ""));
+    if (long(x.size()) != 3*nPoints)
+    {
+        fail(dict, file, "its Points hold " + std::to_string(x.size()) + " values for "
+             + std::to_string(nPoints) + " points");
+    }
+    if (polys.contentBegin == std::string::npos)
+    {
+        fail(dict, file, "no <Polys>: the file holds no triangles");
+    }
+    const std::vector<double> conn = r.values(r.array(polys.contentBegin, "Polys", "connectivity"));
+    const std::vector<double> offs = r.values(r.array(polys.contentBegin, "Polys", "offsets"));
+
+    surface s;
+    s.points.setSize(nPoints);
+    for (label i = 0; i < nPoints; ++i)
+    {
+        s.points[i] = point(x[3*i], x[3*i + 1], x[3*i + 2]);
+    }
+    DynamicList<labelledTri> tris;
+    std::size_t first = 0;
+    for (const double o : offs)
+    {
+        const std::size_t last = std::size_t(o);
+        if (last > conn.size() || last < first)
+        {
+            fail(dict, file, "a polygon offset is out of range");
+        }
+        for (std::size_t k = first + 2; k < last; ++k)
+        {
+            const label a = label(conn[first]), b = label(conn[k - 1]), c = label(conn[k]);
+            if (a < 0 || b < 0 || c < 0 || a >= nPoints || b >= nPoints || c >= nPoints)
+            {
+                fail(dict, file, "a polygon names a point beyond the " + std::to_string(nPoints));
+            }
+            tris.append(labelledTri(a, b, c, 0));
+        }
+        first = last;
+    }
+    s.triangles.transfer(tris);
+
+    const tag pointData = findTag(r.text, "PointData", piece.contentBegin);
+    if (pointData.contentBegin != std::string::npos)
+    {
+        const std::string name = pointData.get("Normals", "Normals");
+        const tag normals = r.array(pointData.contentBegin, "PointData", name);
+        if (normals.contentBegin != std::string::npos && normals.get("NumberOfComponents") == "3")
+        {
+            const std::vector<double> n = r.values(normals);
+            if (long(n.size()) != 3*nPoints)
+            {
+                fail(dict, file, "its Normals hold " + std::to_string(n.size())
+                     + " values for " + std::to_string(nPoints) + " points");
+            }
+            s.normals.setSize(nPoints);
+            for (label i = 0; i < nPoints; ++i)
+            {
+                s.normals[i] = vector(n[3*i], n[3*i + 1], n[3*i + 2]);
+            }
+        }
+    }
+    return s;
+}
+
+
+// ************************************************************************* //
