@@ -89,6 +89,59 @@ static ng_surface* rebuilt
 }
 
 
+// The error estimate: the spreads to the other curved model and to other
+// normals; with -overlap, the warning when it exceeds a tenth of that
+static void reportErrorEstimate
+(
+    const ng_surface* surf,
+    const triSurface& tri,
+    const fileName& file,
+    const ng_surface_config& cfg,
+    const dictionary& dict,
+    const ng_surface_info& info,
+    const label n,
+    const argList& args
+)
+{
+    const scalar radius = 2*info.mean_edge_length;
+    ng_surface* byModel = rebuilt(tri, file, cfg, dict, true);
+    ng_surface* byNormals = rebuilt(tri, file, cfg, dict, false);
+    const scalar modelSpread = spread(surf, byModel, n, radius);
+    const scalar normalsSpread = spread(surf, byNormals, n, radius);
+    ng_surface_destroy(byModel);
+    ng_surface_destroy(byNormals);
+    const scalar estimate = max(modelSpread, normalsSpread);
+    Info<< "    error estimate " << estimate << " (to surfaceModel "
+        << nagataRigidSurface::modelNames()
+           [cfg.model == NG_MODEL_ARC ? NG_MODEL_NAGATA : NG_MODEL_ARC]
+        << ": " << modelSpread << ", to pointNormals "
+        << (cfg.normals == NG_NORMALS_JET ? "max" : "jet") << ": "
+        << normalsSpread << ")" << nl;
+    if (!args.found("overlap"))
+    {
+        return;
+    }
+    const scalar overlap = args.get<scalar>("overlap");
+    if (!(overlap > 0))
+    {
+        FatalErrorInFunction
+            << "option -overlap: " << overlap << " must be positive"
+            << exit(FatalError);
+    }
+    Info<< "    error estimate / overlap " << estimate/overlap << nl;
+    if (estimate > 0.1*overlap)
+    {
+        WarningInFunction
+            << "the smoothed surface of " << file << " may be "
+            << estimate << " off the true surface, "
+            << 100*estimate/overlap << "% of the overlap " << overlap
+            << ": the contact force will depend on the tool mesh."
+            << " Refine the surface file, or try -surfaceModel arc"
+            << nl << endl;
+    }
+}
+
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -176,44 +229,7 @@ int main(int argc, char *argv[])
         << " (" << maxDist/max(info.mean_edge_length, VSMALL)
         << " mean edges)" << nl;
 
-    // The error estimate: spreads to the other curved model and normals
-    {
-        const scalar radius = 2*info.mean_edge_length;
-        ng_surface* byModel = rebuilt(tri, file, cfg, dict, true);
-        ng_surface* byNormals = rebuilt(tri, file, cfg, dict, false);
-        const scalar modelSpread = spread(surf, byModel, n, radius);
-        const scalar normalsSpread = spread(surf, byNormals, n, radius);
-        ng_surface_destroy(byModel);
-        ng_surface_destroy(byNormals);
-        const scalar estimate = max(modelSpread, normalsSpread);
-        Info<< "    error estimate " << estimate << " (to surfaceModel "
-            << nagataRigidSurface::modelNames()
-               [cfg.model == NG_MODEL_ARC ? NG_MODEL_NAGATA : NG_MODEL_ARC]
-            << ": " << modelSpread << ", to pointNormals "
-            << (cfg.normals == NG_NORMALS_JET ? "max" : "jet") << ": "
-            << normalsSpread << ")" << nl;
-        if (args.found("overlap"))
-        {
-            const scalar overlap = args.get<scalar>("overlap");
-            if (!(overlap > 0))
-            {
-                FatalErrorInFunction
-                    << "option -overlap: " << overlap << " must be positive"
-                    << exit(FatalError);
-            }
-            Info<< "    error estimate / overlap " << estimate/overlap << nl;
-            if (estimate > 0.1*overlap)
-            {
-                WarningInFunction
-                    << "the smoothed surface of " << file << " may be "
-                    << estimate << " off the true surface, "
-                    << 100*estimate/overlap << "% of the overlap " << overlap
-                    << ": the contact force will depend on the tool mesh."
-                    << " Refine the surface file, or try -surfaceModel arc"
-                    << nl << endl;
-            }
-        }
-    }
+    reportErrorEstimate(surf, tri, file, cfg, dict, info, n, args);
 
     const word output
     (

@@ -489,54 +489,71 @@ static int jet_neighbourhood(const ng_surface *s, const size_t *start,
  * kept.  Refitted once in the frame of the first fit.  A fit tilting n
  * by more than 30 degrees is not trusted: n is kept.
  */
+/*
+ * The neighbours a jet fits, in the frame (t1, t2, n) at pts[0]: their
+ * tangent coordinates and height, uwh, and their mean distance *rho; the
+ * rings and the chords kept as described above.  Returns their number.
+ */
+static int jet_points(const ng_surface *s, const ng_index *pts,
+                      const int *ring_end, const double n[3], const double t1[3],
+                      const double t2[3], double uwh[][3], double *rho)
+{
+    const double *p0 = s->points + 3*pts[0];
+    int m = 0;
+    *rho = 0;
+    for (int ring = 0, j = 1; ring < NG_JET_RINGS; ++ring)
+    {
+        int first = m;
+        double ring_rho = 0, muu = 0, muw = 0, mww = 0;
+        for (; j < ring_end[ring]; ++j)
+        {
+            double d[3];
+            ng_sub(s->points + 3*pts[j], p0, d);
+            double len = ng_norm(d), h = ng_dot(d, n);
+            if (ring > 0 && fabs(h) > NG_JET_MAX_ELEVATION*len)
+            {
+                continue;
+            }
+            double u = ng_dot(d, t1), w = ng_dot(d, t2), uw2 = u*u + w*w;
+            uwh[m][0] = u;
+            uwh[m][1] = w;
+            uwh[m][2] = h;
+            muu += u*u/uw2;
+            muw += u*w/uw2;
+            mww += w*w/uw2;
+            ring_rho += len;
+            ++m;
+        }
+        /* the directions kept: eigenvalues of their moment matrix */
+        double mean = 0.5*(muu + mww);
+        double dev = sqrt(0.25*(muu - mww)*(muu - mww) + muw*muw);
+        if (ring > 0 && !(mean - dev >= NG_JET_MIN_SPREAD*(mean + dev)))
+        {
+            m = first;      /* only some directions left: stop here */
+            break;
+        }
+        *rho += ring_rho;
+    }
+    if (m > 0)
+    {
+        *rho /= m;
+    }
+    return m;
+}
+
 static void jet_normal(const ng_surface *s, const ng_index *pts,
                        const int *ring_end, double n[3])
 {
     for (int pass = 0; pass < 2; ++pass)
     {
-        const double *p0 = s->points + 3*pts[0];
-        double t1[3], t2[3], rho = 0;
+        double t1[3], t2[3], rho;
         double uwh[NG_JET_MAX_POINTS][3];
-        int m = 0;
         ng_tangent_basis(n, t1, t2);
-        for (int ring = 0, j = 1; ring < NG_JET_RINGS; ++ring)
-        {
-            int first = m;
-            double ring_rho = 0, muu = 0, muw = 0, mww = 0;
-            for (; j < ring_end[ring]; ++j)
-            {
-                double d[3];
-                ng_sub(s->points + 3*pts[j], p0, d);
-                double len = ng_norm(d), h = ng_dot(d, n);
-                if (ring > 0 && fabs(h) > NG_JET_MAX_ELEVATION*len)
-                {
-                    continue;
-                }
-                double u = ng_dot(d, t1), w = ng_dot(d, t2), uw2 = u*u + w*w;
-                uwh[m][0] = u;
-                uwh[m][1] = w;
-                uwh[m][2] = h;
-                muu += u*u/uw2;
-                muw += u*w/uw2;
-                mww += w*w/uw2;
-                ring_rho += len;
-                ++m;
-            }
-            /* the directions kept: eigenvalues of their moment matrix */
-            double mean = 0.5*(muu + mww);
-            double dev = sqrt(0.25*(muu - mww)*(muu - mww) + muw*muw);
-            if (ring > 0 && !(mean - dev >= NG_JET_MIN_SPREAD*(mean + dev)))
-            {
-                m = first;      /* only some directions left: stop here */
-                break;
-            }
-            rho += ring_rho;
-        }
+        int m = jet_points(s, pts, ring_end, n, t1, t2, uwh, &rho);
         if (m == 0)
         {
             return;
         }
-        rho /= m;
         int degree = 4;
         while (degree > 2 && 2*m < 3*jet_terms(degree))
         {

@@ -11,6 +11,17 @@ csv_field()
         $1 == v { print $col[c] }' "$1"
 }
 
+# mesh_of_stl file.stl: "np nt", the points (deduplicated by their text, in
+# the STL's own digits) and the triangles (from 1), for the OBJ, VTK and VTP
+# writers of the surface-format checks
+mesh_of_stl()
+{
+    awk '$1 == "vertex" { k = $2 " " $3 " " $4; if (!(k in id)) { id[k] = ++np; p[np] = k }
+                          t[++nv] = id[k] }
+         END { print np, nv/3; for (i = 1; i <= np; i++) print p[i]
+               for (i = 1; i <= nv; i += 3) print t[i], t[i + 1], t[i + 2] }' "$1"
+}
+
 # make_indenter: constant/triSurface/indenter.stl of tests/cases/partialContact,
 # a rigid cylinder R = 50 mm (40 facets over 250-290 degrees) whose bottom is
 # 0.1 mm below y = 0
@@ -650,11 +661,7 @@ check_file_normals()
     awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
     blockMesh > log.blockMesh 2>&1 || return 1
     foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
-    # STL -> points (deduplicated by their text) and triangles
-    awk '$1 == "vertex" { k = $2 " " $3 " " $4; if (!(k in id)) { id[k] = ++np; p[np] = k }
-                          t[++nv] = id[k] }
-         END { print np, nv/3; for (i = 1; i <= np; i++) print p[i]
-               for (i = 1; i <= nv; i += 3) print t[i], t[i + 1], t[i + 2] }' good.stl > mesh.txt
+    mesh_of_stl good.stl > mesh.txt
     awk 'NR == 1 { np = $1; next } NR <= np + 1 { r = sqrt($1^2 + $2^2)
             printf "v %s %s %s\n", $1, $2, $3; n[NR - 1] = sprintf("vn %.17g %.17g 0", $1/r, $2/r); next }
          NR == np + 2 { for (i = 1; i <= np; i++) print n[i] }
@@ -729,10 +736,7 @@ check_vtp_surfaces()
     mkdir -p constant/triSurface
     gcc -O2 -std=gnu11 -o writeVtp writeVtp.c -lz -lm || { echo "FAIL: writeVtp does not build"; return 1; }
     awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
-    awk '$1 == "vertex" { k = $2 " " $3 " " $4; if (!(k in id)) { id[k] = ++np; p[np] = k }
-                          t[++nv] = id[k] }
-         END { print np, nv/3; for (i = 1; i <= np; i++) print p[i]
-               for (i = 1; i <= nv; i += 3) print t[i], t[i + 1], t[i + 2] }' good.stl > mesh.txt
+    mesh_of_stl good.stl > mesh.txt
     blockMesh > log.blockMesh 2>&1 || return 1
     foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
     foamDictionary -entry boundaryField.outer.pointNormals -add jet 0/D > /dev/null
