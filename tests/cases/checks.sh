@@ -394,10 +394,9 @@ check_irregular_tube()
 }
 
 # The arc model on the compressed tube (issue 12): the 13 non-conformal
-# facets (B) oscillate at most 1% with it (measured 0.33%; Nagata 1.80%),
-# and the coarse 15-degree arc (C) less than with Nagata (3.9% against
-# 12.5%: the cubic's interior, not its edges, is then the limit); both
-# within 0.5% of Lame.
+# facets (B) and the coarse 15-degree arc (C, the 12-facet ring's facets)
+# oscillate at most 1% with it (measured 0.18% and 0.47%; Nagata 1.80% and
+# 12.5%), and C less than with Nagata; both within 0.5% of Lame.
 check_arc_ring()
 {
     cp -r "$top/tutorials/compressedTube" . && cd compressedTube && ./Allclean > /dev/null 2>&1
@@ -407,6 +406,7 @@ check_arc_ring()
     oc=$(csv_field results.csv C-arc oscillation)
     on=$(csv_field results.csv C-nagata oscillation)
     within "$ob" 0 0.01 || { echo "FAIL: B-arc oscillation $ob above 1%"; ok=1; }
+    within "$oc" 0 0.01 || { echo "FAIL: C-arc oscillation $oc above 1%"; ok=1; }
     within "$oc" 0 "$on" || { echo "FAIL: C-arc oscillation $oc, not below Nagata's $on"; ok=1; }
     local v
     for v in B-arc C-arc

@@ -266,8 +266,8 @@ static void test_arc_model_surfaces(void **state)
                    ngt_jet, arc_jet_t, ngt_jet_t);
             if (l == 1)
             {
-                /* 15 degrees, default normals: within 2% of the sagitta
-                 * (measured 1.5-1.6%; Nagata 2.8-4.4%) */
+                /* 15 degrees, jet normals: within 2% of the sagitta
+                 * (measured 1.4-1.8%; Nagata 2.5-4.2%) */
                 assert_true(arc_jet <= 0.02);
                 assert_true(arc_jet_t <= 0.02);
             }
@@ -280,8 +280,8 @@ static void test_arc_model_surfaces(void **state)
         assert_true(order >= 3.5);
         for (int l = 0; l < 3; ++l)
         {
-            assert_true(3*arc_cyl[l] <= ngt_cyl[l]);   /* measured 4.5-5.8x */
-            assert_true(arc_tor[l] <= ngt_tor[l]);      /* measured 1.1-2x */
+            assert_true(3*arc_cyl[l] <= ngt_cyl[l]);   /* measured 7.3-8.5x */
+            assert_true(arc_tor[l] <= ngt_tor[l]);      /* measured 1.4-2x */
         }
     }
 }
@@ -289,10 +289,10 @@ static void test_arc_model_surfaces(void **state)
 static void test_arc_model_sphere(void **state)
 {
     (void)state;
-    /* a sphere is where the cubic's centre point (PN triangles) limits the
-     * arc model: its edges are exact to O(theta^6), its interior 1.3x
-     * Nagata's error with exact normals; with jet normals on irregular
-     * spheres it is the better of the two */
+    /* on spheres the arc model's edges are exact to O(theta^6) and its
+     * centre point, set by the edges' midpoint normals, keeps the interior
+     * close: with exact normals 33-290x closer than Nagata (PN's centre point
+     * alone was 1.3x further), with jet normals 2.6-16x */
     for (int l = 2; l <= 4; ++l)
     {
         ng_shape m = ng_shape_sphere(l, 1.0);
@@ -303,8 +303,8 @@ static void test_arc_model_sphere(void **state)
         double ngt_jet = surface_error(&m, NG_MODEL_NAGATA, NG_NORMALS_JET, test_sphere_gap, 1);
         REPORT("irregular icosphere %zu triangles, error/R: exact normals arc %.2e nagata "
                "%.2e; jet normals arc %.2e nagata %.2e", m.n_triangles, arc, ngt, arc_jet, ngt_jet);
-        assert_true(arc <= 2*ngt);
-        assert_true(arc_jet <= 1.1*ngt_jet);
+        assert_true(10*arc <= ngt);
+        assert_true(2*arc_jet <= ngt_jet);
         ng_shape_free(&m);
     }
 }
