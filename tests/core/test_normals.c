@@ -414,6 +414,64 @@ static void test_guard_on_smooth_meshes(void **state)
     ng_shape_free(&cyl);
 }
 
+/* The largest angle between the normals of the two patches that meet at an
+ * interior edge, at 7 points along each edge (the foot on the neighbour by
+ * its own projection): 0 for a G1 surface. */
+static double normal_jump(const ng_shape *m, ng_surface_model model,
+                          ng_normal_weighting normals)
+{
+    ng_surface *s = build(m, model, normals);
+    double worst = 0;
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            ng_index u = ng_surface_neighbour(s, (ng_index)t, k, NULL);
+            if (u < (ng_index)t)
+            {
+                continue;   /* open, or seen from u */
+            }
+            for (int i = 1; i < 8; ++i)
+            {
+                double a = i/8.0;
+                double eta = k == 0 ? a : (k == 1 ? 1 : 1 - a);
+                double zeta = k == 0 ? 0 : (k == 1 ? a : 1 - a);
+                ng_patch_eval e;
+                ng_patch_evaluate(s, (ng_index)t, eta, zeta, &e);
+                ng_projection p;
+                ng_project_on_patch(s, u, e.x, NULL, &p);
+                double c = fabs(dot3(e.normal, p.normal));
+                worst = fmax(worst, acos(fmin(1, c))*180/TEST_PI);
+            }
+        }
+    }
+    ng_surface_destroy(s);
+    return worst;
+}
+
+static void test_arc_model_nearly_g1(void **state)
+{
+    (void)state;
+    /* Nagata's patches meet at an angle inside every edge; the arc model's
+     * midpoint normals bring the neighbours' tangent planes together
+     * (measured 3.4-75x smaller jumps, jet normals) */
+    ng_shape sph = ng_shape_sphere(3, 1.0);
+    ng_shape_jitter_sphere(&sph, 1.0, JITTER, 1);
+    ng_shape cyl = cylinder(48, 1);
+    const ng_shape *shapes[2] = {&sph, &cyl};
+    const char *names[2] = {"irregular icosphere, 8-degree facets", "irregular cylinder, 7.5-degree facets"};
+    for (int i = 0; i < 2; ++i)
+    {
+        double ngt = normal_jump(shapes[i], NG_MODEL_NAGATA, NG_NORMALS_JET);
+        double arc = normal_jump(shapes[i], NG_MODEL_ARC, NG_NORMALS_JET);
+        REPORT("%s: largest normal jump across edges, jet normals: Nagata %.3e deg, arc %.3e deg",
+               names[i], ngt, arc);
+        assert_true(3*arc <= ngt);
+    }
+    ng_shape_free(&sph);
+    ng_shape_free(&cyl);
+}
+
 int run_normals_tests(void)
 {
     const struct CMUnitTest tests[] = {
@@ -424,6 +482,7 @@ int run_normals_tests(void)
         cmocka_unit_test(test_arc_model_surfaces),
         cmocka_unit_test(test_arc_model_sphere),
         cmocka_unit_test(test_guard_on_smooth_meshes),
+        cmocka_unit_test(test_arc_model_nearly_g1),
     };
     return cmocka_run_group_tests_name("normals", tests, NULL, NULL);
 }
