@@ -279,7 +279,7 @@ check_half_tube()
 # (jet); the largest distance of the refined smoothed surface to the exact
 # one (the cylinder away from its open ends), over the sagitta of a
 # 15-degree chord, R (1 - cos 7.5 deg): at most 2% for Nagata (measured 1.3%
-# and 0.8%), and the arc model no further (0.5%, 0.2%); angle normals are
+# and 0.8%), and the arc model no further (0.45%, 0.22%); angle normals are
 # reported (15.5%, 7.4%).
 check_gmsh_surfaces()
 {
@@ -356,8 +356,8 @@ check_cgal_jet()
 # against Nagata on a regular 48 x 48 tube.  Mean normal force within 3%,
 # ripple (max-min)/mean at most 5%, |Ft|/|Fn| within 1% of the reference's
 # (measured -1.0 to -1.2%, 0.75-1.5%, 0.0-0.1%).  The arc model is reported
-# and must be no further from the reference (measured -0.2%, 0.4-0.8%); the
-# old default, angle normals, is reported (+12%, 27% ripple).
+# and must be no further from the reference (measured -0.3 to -0.4%,
+# 0.45-0.9%); the old default, angle normals, is reported (+12%, 27% ripple).
 check_irregular_tube()
 {
     cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean > /dev/null 2>&1
