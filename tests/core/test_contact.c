@@ -53,6 +53,24 @@ static void test_stick_and_slip(void **state)
     assert_true(fabs(fabs(r.traction_t[1])/r.pressure - 0.5) < 1e-15);
 }
 
+static void test_normal_motion_is_no_slip(void **state)
+{
+    (void)state;
+    /* a point that moves along the normal as well as sideways: only the
+     * tangential part of its motion is slip.  p = 1, k_t = 100: moving
+     * (-1e-3, 0, 5e-3) against normal (0, 0, 1) sticks with traction
+     * (0.1, 0, 0), tangent to the surface; counted whole, the motion would
+     * give (0.1, 0, -0.5) */
+    ng_contact_law law = {1e3, 100, 0.5};
+    ng_contact_history h = {{0, 0, 0}, {0, 0, 0}};
+    ng_contact_result r;
+    double moved[3] = {-1e-3, 0, 5e-3};
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, moved, &h, &r), NG_OK);
+    assert_false(r.slipping);
+    assert_true(fabs(r.traction_t[0] - 0.1) < 1e-15);
+    assert_true(r.traction_t[1] == 0 && r.traction_t[2] == 0);
+}
+
 static void test_trial_on_the_cone_slips(void **state)
 {
     (void)state;
@@ -126,6 +144,7 @@ int run_contact_tests(void)
         cmocka_unit_test(test_penalty_pressure),
         cmocka_unit_test(test_frictionless_has_no_tangential_part),
         cmocka_unit_test(test_stick_and_slip),
+        cmocka_unit_test(test_normal_motion_is_no_slip),
         cmocka_unit_test(test_trial_on_the_cone_slips),
         cmocka_unit_test(test_history_on_new_plane),
         cmocka_unit_test(test_moving_tool_drags),

@@ -142,7 +142,7 @@ static void test_jet_normals_cylinder(void **state)
         double order = log(jet[1].interior/jet[2].interior)/log(2.0);
         REPORT("irregular cylinder seed %llu: jet normal order %.2f", seed, order);
         assert_true(order >= 3);
-        assert_true(jet[0].interior <= 1.3);    /* measured 0.08-0.13 deg */
+        assert_true(jet[0].interior <= 0.4);    /* measured 0.10-0.15 deg */
         assert_true(jet[1].boundary <= 0.05);   /* measured 3.4e-3-3.8e-3 */
         assert_true(10*jet[1].interior <= angle[1].interior);
     }
@@ -292,7 +292,8 @@ static void test_arc_model_sphere(void **state)
     /* on spheres the arc model's edges are exact to O(theta^6) and its
      * centre point, set by the edges' midpoint normals, keeps the interior
      * close: with exact normals 33-290x closer than Nagata (PN's centre point
-     * alone was 1.3x further), with jet normals 2.6-16x */
+     * alone was 1.3x further, and 8x with ten times the pull towards it),
+     * with jet normals 2.6-16x */
     for (int l = 2; l <= 4; ++l)
     {
         ng_shape m = ng_shape_sphere(l, 1.0);
@@ -303,7 +304,7 @@ static void test_arc_model_sphere(void **state)
         double ngt_jet = surface_error(&m, NG_MODEL_NAGATA, NG_NORMALS_JET, test_sphere_gap, 1);
         REPORT("irregular icosphere %zu triangles, error/R: exact normals arc %.2e nagata "
                "%.2e; jet normals arc %.2e nagata %.2e", m.n_triangles, arc, ngt, arc_jet, ngt_jet);
-        assert_true(10*arc <= ngt);
+        assert_true(20*arc <= ngt);
         assert_true(2*arc_jet <= ngt_jet);
         ng_shape_free(&m);
     }

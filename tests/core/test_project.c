@@ -191,6 +191,39 @@ static void test_project_cylinder(void **state)
     ng_shape_free(&m);
 }
 
+static void test_warm_start(void **state)
+{
+    (void)state;
+    /* queries in surface order, each warm-started from the previous foot's
+     * patch (as a contact patch queries): the same feet as cold queries,
+     * with fewer patches projected on (4.05 against 4.26: the warm foot
+     * shrinks the search radius to its distance) */
+    ng_shape m = ng_shape_sphere(4, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_JET);
+    double h = ng_surface_length_scale(s);
+    long cold = 0, warm = 0;
+    double worst = 0;
+    ng_index last = -1;
+    for (int i = 0; i < 2000; ++i)
+    {
+        double z = -0.95 + 1.9*i/2000.0, phi = 40*TEST_PI*i/2000.0, r = 1 + 0.3*h;
+        double p[3] = {r*sqrt(1 - z*z)*cos(phi), r*sqrt(1 - z*z)*sin(phi), r*z};
+        ng_projection a, b;
+        ng_project_point(s, p, 2*h, -1, NULL, &a);
+        ng_project_point(s, p, 2*h, last, NULL, &b);
+        cold += a.patches_tested;
+        warm += b.patches_tested;
+        worst = fmax(worst, fabs(a.distance - b.distance));
+        last = b.patch;
+    }
+    REPORT("warm start: %.2f patches per query against %.2f cold, feet equal to %.1e",
+           (double)warm/2000, (double)cold/2000, worst);
+    assert_true(worst <= 1e-14);
+    assert_true(warm <= 0.98*cold);     /* measured 0.95 */
+    ng_surface_destroy(s);
+    ng_shape_free(&m);
+}
+
 static void test_flat_projection_is_exact(void **state)
 {
     (void)state;
@@ -352,6 +385,7 @@ int run_project_tests(void)
         cmocka_unit_test(test_scale_invariance),
         cmocka_unit_test(test_project_sphere),
         cmocka_unit_test(test_project_cylinder),
+        cmocka_unit_test(test_warm_start),
         cmocka_unit_test(test_flat_projection_is_exact),
         cmocka_unit_test(test_bvh_equals_brute_force),
         cmocka_unit_test(test_radius_and_warm_start),

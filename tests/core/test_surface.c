@@ -88,11 +88,16 @@ static void test_zero_area(void **state)
 static void test_sliver_is_accepted(void **state)
 {
     (void)state;
-    /* aspect ratio 1e-8: thin, not zero */
+    /* aspect ratio 1e-8: thin, not zero; on either side of the zero-area
+     * tolerance 1e-12 of (longest edge)^2: 1e-11 is accepted, 1e-13 not */
     double p[9] = {0, 0, 0, 1, 0, 0, 0.5, 1e-8, 0};
     ng_index t[3] = {0, 1, 2};
     long bad;
     assert_int_equal(build_status(p, 3, t, 1, &bad), NG_OK);
+    p[7] = 1e-11;
+    assert_int_equal(build_status(p, 3, t, 1, &bad), NG_OK);
+    p[7] = 1e-13;
+    assert_int_equal(build_status(p, 3, t, 1, &bad), NG_ERR_ZERO_AREA);
 }
 
 static void test_unused_point(void **state)
@@ -205,6 +210,18 @@ static void test_orient_consistently(void **state)
     ng_project_point(clean, p, HUGE_VAL, -1, NULL, &a);
     ng_project_point(s, p, HUGE_VAL, -1, NULL, &b);
     assert_true(a.gap > 0.05 && fabs(a.gap + b.gap) < 1e-12);
+    ng_surface_destroy(s);
+
+    /* triangle 0 alone reversed: the search starts from it, yet it is the
+     * minority and the one flipped */
+    memcpy(tris, m.triangles, 3*m.n_triangles*sizeof *tris);
+    ng_index x0 = tris[1];
+    tris[1] = tris[2];
+    tris[2] = x0;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
+    assert_int_equal(info.n_flipped_triangles, 1);
+    ng_project_point(s, p, HUGE_VAL, -1, NULL, &b);
+    assert_true(fabs(a.gap - b.gap) < 1e-12);
     ng_surface_destroy(s);
     free(tris);
     ng_surface_destroy(clean);
