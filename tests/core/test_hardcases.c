@@ -159,6 +159,18 @@ static void test_beyond_open_boundary(void **state)
     }
     REPORT("open strip: worst |gap - (R - r)| inside the tool %.2e (R = 65)", worst_gap);
     assert_true(worst_gap < 1e-3);
+
+    /* just past the open end th = 0, on the far side of the tool: the foot
+     * is on the boundary edge and P - x leaves it outwards by 1e-5 of the
+     * distance (above the 1e-6 slack): beyond the boundary, not penetrating */
+    double dist = 0.5, out = 1e-5*dist, rr = 65 + dist;
+    double q[3] = {rr, -out, 0.5};
+    ng_projection pr;
+    assert_int_equal(ng_project_point(s, q, 20, -1, NULL, &pr), NG_OK);
+    REPORT("open strip: 1e-5 of the distance past the end: foot %d, beyond %d, gap %.3f",
+           (int)pr.foot, pr.beyond_boundary, pr.gap);
+    assert_true(pr.beyond_boundary);
+    assert_true(pr.gap > 0);
     ng_surface_destroy(s);
     ng_shape_free(&m);
 }

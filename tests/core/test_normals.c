@@ -143,7 +143,8 @@ static void test_jet_normals_cylinder(void **state)
         REPORT("irregular cylinder seed %llu: jet normal order %.2f", seed, order);
         assert_true(order >= 3);
         assert_true(jet[0].interior <= 0.4);    /* measured 0.10-0.15 deg */
-        assert_true(jet[1].boundary <= 0.05);   /* measured 3.4e-3-3.8e-3 */
+        assert_true(jet[1].boundary <= 0.02);   /* measured 3.2e-3-3.9e-3 */
+        assert_true(jet[0].boundary <= 0.5);    /* measured 0.09-0.15 */
         assert_true(10*jet[1].interior <= angle[1].interior);
     }
 }

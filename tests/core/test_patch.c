@@ -195,6 +195,27 @@ static void test_guard_near_parallel(void **state)
     assert_true(norm3(c) == 0);
 }
 
+static void test_guard_limits_exactly(void **state)
+{
+    (void)state;
+    /* n0 normal to the edge d = (1, 0, 0), n1 tilted by 10 degrees along it:
+     * the raw coefficient is c = (a n0 - n1)/sin = (-1, 0, 0), all along d.
+     * With the arc bound out of the way (max_arc_ratio 1e6) the tangential
+     * limit leaves c.d = -max_tangent_ratio |d|^2 = -0.5 exactly; with the
+     * defaults the arc bound binds first, |c| = 4 tan(5 deg) |d| */
+    const double t = 10*TEST_PI/180;
+    double x0[3] = {0, 0, 0}, x1[3] = {1, 0, 0}, n0[3] = {0, 0, 1};
+    double n1[3] = {sin(t), 0, cos(t)}, c[3];
+    ng_surface_config cfg = ng_surface_config_default();
+    cfg.max_arc_ratio = 1e6;
+    assert_int_equal(ng_edge_coeff(x0, x1, n0, n1, &cfg, c), NG_EDGE_LIMITED);
+    REPORT("guard, tangential limit alone: c = (%.15f, %.1e, %.1e)", c[0], c[1], c[2]);
+    assert_true(fabs(c[0] + 0.5) < 1e-14 && fabs(c[1]) < 1e-14 && fabs(c[2]) < 1e-14);
+    assert_int_equal(ng_edge_coeff(x0, x1, n0, n1, NULL, c), NG_EDGE_LIMITED);
+    REPORT("guard, defaults: |c| = %.15f, 4 tan(5 deg) = %.15f", norm3(c), 4*tan(t/2));
+    assert_true(fabs(norm3(c) - 4*tan(t/2)) < 1e-14);
+}
+
 static void test_flat_model(void **state)
 {
     (void)state;
@@ -283,6 +304,7 @@ int run_patch_tests(void)
         cmocka_unit_test(test_planar_patch_is_flat),
         cmocka_unit_test(test_circular_arc),
         cmocka_unit_test(test_guard_near_parallel),
+        cmocka_unit_test(test_guard_limits_exactly),
         cmocka_unit_test(test_flat_model),
         cmocka_unit_test(test_box_contains_patch),
     };
