@@ -324,6 +324,20 @@ check_gmsh_surfaces()
     return $ok
 }
 
+# Mutation testing (issue 14): tests/mutate's 46 mutants of the core and the
+# contact law against the cmocka groups.  At least 75% killed (measured 36
+# of 46, 78%; the goal is 90%: the survivors are listed in its log, three
+# marked nearly equivalent).
+check_mutants()
+{
+    nagata_need_packages libcmocka-dev
+    "$top/tests/mutate" -min 75 -dir "$PWD" > log.mutate 2>&1
+    local status=$?
+    grep -E "SURVIVED|INVALID" log.mutate
+    tail -n 1 log.mutate
+    return $status
+}
+
 # The core's jet normals against CGAL's (issue 12): Monge_via_jet_fitting of
 # degree 4 over each point's two rings (tests/reference/cgal/jetNormals.sh)
 # on irregular cylinders and icospheres, three seeds.  On every mesh the
