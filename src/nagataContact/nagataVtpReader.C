@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cctype>
+#include <new>
+#include <stdexcept>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -72,6 +74,10 @@ tag findTag(const std::string& text, const std::string& name, std::size_t pos)
         ++pos;
     }
     const std::size_t end = text.find('>', pos);
+    if (end == std::string::npos)
+    {
+        return t;   // a tag cut short: as if absent
+    }
     std::size_t i = pos + 1 + name.size();
     while (i < end)
     {
@@ -266,12 +272,21 @@ struct reader
     // The values of a DataArray as doubles
     std::vector<double> values(const tag& array) const
     {
+        if (array.contentBegin == std::string::npos)
+        {
+            fail(dict, file, "a DataArray is missing or cut short");
+        }
         const std::string type = array.get("type");
         const std::string format = array.get("format", "ascii");
         std::vector<double> out;
+        const std::size_t close = text.find("</DataArray>", array.contentBegin);
+        if (format != "appended" && close == std::string::npos)
+        {
+            fail(dict, file, "a DataArray is not closed (a truncated file)");
+        }
         if (format == "ascii")
         {
-            const std::size_t end = text.find("</DataArray>", array.contentBegin);
+            const std::size_t end = close;
             std::istringstream is(text.substr(array.contentBegin, end - array.contentBegin));
             double x;
             while (is >> x) out.push_back(x);
@@ -280,8 +295,7 @@ struct reader
         std::string bytes;
         if (format == "binary")
         {
-            const std::size_t end = text.find("</DataArray>", array.contentBegin);
-            bytes = decode(text.data() + array.contentBegin, end - array.contentBegin, true);
+            bytes = decode(text.data() + array.contentBegin, close - array.contentBegin, true);
         }
         else if (format == "appended")
         {
@@ -360,12 +374,42 @@ bool Foam::nagataVtpReader::isVtp(const fileName& file)
 }
 
 
+static Foam::nagataVtpReader::surface readVtp
+(
+    const Foam::fileName& file,
+    const Foam::dictionary& dict
+);
+
 Foam::nagataVtpReader::surface Foam::nagataVtpReader::read
 (
     const fileName& file,
     const dictionary& dict
 )
 {
+    // a defect the checks above missed is still an error naming the file
+    try
+    {
+        return readVtp(file, dict);
+    }
+    catch (const std::logic_error& err)
+    {
+        fail(dict, file, std::string("could not be read: ") + err.what());
+    }
+    catch (const std::bad_alloc&)
+    {
+        fail(dict, file, "could not be read: its sizes exceed the memory");
+    }
+}
+
+
+static Foam::nagataVtpReader::surface readVtp
+(
+    const Foam::fileName& file,
+    const Foam::dictionary& dict
+)
+{
+    using namespace Foam;
+    using nagataVtpReader::surface;
     std::ifstream is(file, std::ios::binary);
     reader r
     (

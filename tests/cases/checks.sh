@@ -768,7 +768,7 @@ check_file_normals()
 # headers, plain and zlib-compressed; Float64 points) gives exactly the
 # force of the STL, also with pointNormals file from its Normals array (the
 # jet normals' force: exact on this strip); OpenFOAM's own .vtp (Float32
-# points) within 1e-5; a truncated file stops naming it.
+# points) within 1e-5; files cut short anywhere stop naming the file.
 check_vtp_surfaces()
 {
     cp -r "$top/tutorials/compressedTube" case && cp writeVtp.c case/ && cd case && ./Allclean
@@ -812,13 +812,21 @@ check_vtp_surfaces()
             d = sqrt((x[1] - y[1])^2 + (x[2] - y[2])^2)/sqrt(y[1]^2 + y[2]^2)
             printf "OpenFOAM'"'"'s own .vtp (Float32 points): force %.3e from the STL'"'"'s; ", d
             exit !(d < 1e-5) }' || ok=1
-    head -c 2000 raw-UInt64-1.vtp > truncated.vtp
-    cp truncated.vtp constant/triSurface/rigidTube.vtp
-    rm -rf 1 postProcessing
-    solidDisplacementFoam > log.truncated 2>&1
-    expect_fatal log.truncated $? truncated.vtp "rigidTube.vtp" || ok=1
-    echo "truncated.vtp: $(grep -A1 -m1 FATAL log.truncated | tail -n 1 | cut -c1-120)"
-    [ "$ok" = 0 ] && echo "$n encodings give the STL's force $ref exactly, also with pointNormals file; a truncated file stops naming it"
+    # cut anywhere (inside a tag, an inline array, the appended data): an
+    # error naming the file, no crash
+    local cut
+    for f in ascii-UInt32-0 joint-UInt64-1 raw-UInt64-1
+    do
+        for cut in 150 400 900 2000
+        do
+            head -c $cut $f.vtp > constant/triSurface/rigidTube.vtp
+            rm -rf 1 postProcessing
+            solidDisplacementFoam > log.cut.$f.$cut 2>&1
+            expect_fatal log.cut.$f.$cut $? "$f.vtp cut at $cut bytes" "rigidTube.vtp" || ok=1
+        done
+    done
+    echo "e.g. raw-UInt64-1.vtp cut at 2000 bytes: $(grep -A1 -m1 FATAL log.cut.raw-UInt64-1.2000 | tail -n 1 | cut -c1-120)"
+    [ "$ok" = 0 ] && echo "$n encodings give the STL's force $ref exactly, also with pointNormals file; 12 files cut short stop naming the file"
     return $ok
 }
 
