@@ -171,6 +171,25 @@ static void test_jet_normals_sphere(void **state)
     }
 }
 
+static void test_jet_normals_open_corners(void **state)
+{
+    (void)state;
+    /* a half cylinder open on all four sides (7.5-degree facets, jitter
+     * 0.3): its corner points see faces in one quadrant only; the arc
+     * correction, swept three times, brings them from the neighbours'
+     * corrected normals */
+    for (unsigned long long seed = 1; seed <= 3; ++seed)
+    {
+        ng_shape m = ng_shape_cylinder_jittered(24, 8, 1.0, 0, TEST_PI, TEST_PI/24, 0,
+                                                JITTER, seed);
+        normal_error e = normal_errors(&m, NG_NORMALS_JET);
+        REPORT("open half cylinder seed %llu, 7.5-degree facets: jet normal error %.3e deg "
+               "inside, %.3e deg on the open sides", seed, e.interior, e.boundary);
+        assert_true(e.boundary <= 0.6);     /* measured 0.06-0.20 */
+        ng_shape_free(&m);
+    }
+}
+
 static void test_jet_normals_keep_creases(void **state)
 {
     (void)state;
@@ -479,6 +498,7 @@ int run_normals_tests(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_jet_normals_cylinder),
         cmocka_unit_test(test_jet_normals_sphere),
+        cmocka_unit_test(test_jet_normals_open_corners),
         cmocka_unit_test(test_jet_normals_keep_creases),
         cmocka_unit_test(test_arc_edges_follow_circles),
         cmocka_unit_test(test_arc_model_surfaces),
