@@ -89,6 +89,41 @@ static ng_surface* rebuilt
 }
 
 
+// The largest and mean distance between refined (nagataRigidSurface::refined
+// of tri, n per edge) and the flat triangles at the same local coordinates
+static void flatDistance
+(
+    const triSurface& tri,
+    const triSurface& refined,
+    const label n,
+    scalar& maxDist,
+    scalar& meanDist
+)
+{
+    scalar sumDist = 0;
+    label k = 0;
+    maxDist = 0;
+    forAll(tri, t)
+    {
+        const point& a = tri.points()[tri[t][0]];
+        const point& b = tri.points()[tri[t][1]];
+        const point& c = tri.points()[tri[t][2]];
+        for (label i = 0; i <= n; ++i)
+        {
+            for (label j = 0; j <= i; ++j)
+            {
+                const scalar eta = scalar(i)/n, zeta = scalar(j)/n;
+                const point flat = a*(1 - eta) + b*(eta - zeta) + c*zeta;
+                const scalar d = mag(refined.points()[k++] - flat);
+                maxDist = max(maxDist, d);
+                sumDist += d;
+            }
+        }
+    }
+    meanDist = sumDist/max(k, label(1));
+}
+
+
 // The error estimate: the spreads to the other curved model and to other
 // normals; with -overlap, the warning when it exceeds a tenth of that
 static void reportErrorEstimate
@@ -194,26 +229,8 @@ int main(int argc, char *argv[])
     // The refined surface, and its distance to the flat triangles at the
     // same local coordinates
     const triSurface refined(nagataRigidSurface::refined(surf, n));
-    scalar maxDist = 0, sumDist = 0;
-    label k = 0;
-    forAll(tri, t)
-    {
-        const point& a = tri.points()[tri[t][0]];
-        const point& b = tri.points()[tri[t][1]];
-        const point& c = tri.points()[tri[t][2]];
-        for (label i = 0; i <= n; ++i)
-        {
-            for (label j = 0; j <= i; ++j)
-            {
-                const scalar eta = scalar(i)/n, zeta = scalar(j)/n;
-                const point flat = a*(1 - eta) + b*(eta - zeta) + c*zeta;
-                const scalar d = mag(refined.points()[k++] - flat);
-                maxDist = max(maxDist, d);
-                sumDist += d;
-            }
-        }
-    }
-    const label nSamples = k;
+    scalar maxDist = 0, meanDist = 0;
+    flatDistance(tri, refined, n, maxDist, meanDist);
 
     Info<< "surface " << file << nl
         << "    triangles      " << tri.size() << nl
@@ -225,7 +242,7 @@ int main(int argc, char *argv[])
         << "    guarded edges  " << info.n_guarded_edges << nl
         << "    mean edge      " << info.mean_edge_length << nl
         << "    flat to " << nagataRigidSurface::modelNames()[cfg.model]
-        << " distance: max " << maxDist << ", mean " << sumDist/max(nSamples, 1)
+        << " distance: max " << maxDist << ", mean " << meanDist
         << " (" << maxDist/max(info.mean_edge_length, VSMALL)
         << " mean edges)" << nl;
 

@@ -18,13 +18,10 @@
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
-namespace
-{
-
 using Key = std::array<double, 3>;
 using NormalMap = std::map<Key, std::array<double, 3>>;
 
-[[noreturn]] void fail
+[[noreturn]] static void fail
 (
     const Foam::dictionary& dict,
     const Foam::fileName& file,
@@ -39,7 +36,7 @@ using NormalMap = std::map<Key, std::array<double, 3>>;
 
 
 // OBJ: the normal of each point from the vn its face corners name
-NormalMap readObj
+static NormalMap readObj
 (
     const Foam::fileName& file,
     const Foam::dictionary& dict,
@@ -126,7 +123,7 @@ NormalMap readObj
 
 
 // Legacy ASCII VTK: POINTS, then NORMALS or a FIELD array Normals in POINT_DATA
-NormalMap readVtk(const Foam::fileName& file, const Foam::dictionary& dict)
+static NormalMap readVtk(const Foam::fileName& file, const Foam::dictionary& dict)
 {
     std::ifstream is(file.c_str());
     std::string line;
@@ -204,7 +201,6 @@ NormalMap readVtk(const Foam::fileName& file, const Foam::dictionary& dict)
     return map;
 }
 
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //

@@ -423,6 +423,35 @@ static void warnRoundedCreases
 }
 
 
+// pointNormals file: the file's own normals, matched to tri's points by
+// their coordinates, as the core's 3 per point; empty for other settings
+static Foam::List<double> fileNormalCoords
+(
+    const Foam::triSurface& tri,
+    const Foam::fileName& file,
+    const ng_surface_config& config,
+    const Foam::dictionary& dict
+)
+{
+    using namespace Foam;
+    List<double> coords;
+    if (config.normals != NG_NORMALS_SUPPLIED)
+    {
+        return coords;
+    }
+    const vectorField normals(nagataFileNormals::read(file, tri, dict));
+    coords.setSize(3*normals.size());
+    forAll(normals, i)
+    {
+        for (direction c = 0; c < 3; ++c)
+        {
+            coords[3*i + c] = normals[i][c];
+        }
+    }
+    return coords;
+}
+
+
 ng_surface* Foam::nagataRigidSurface::build
 (
     const triSurface& tri,
@@ -455,20 +484,7 @@ ng_surface* Foam::nagataRigidSurface::build
     in.points = coords.cdata();
     in.n_triangles = size_t(tri.size());
     in.triangles = tris.cdata();
-    // pointNormals file: the file's own, matched by coordinates
-    List<double> normalCoords;
-    if (config.normals == NG_NORMALS_SUPPLIED)
-    {
-        const vectorField normals(nagataFileNormals::read(file, tri, dict));
-        normalCoords.setSize(3*normals.size());
-        forAll(normals, i)
-        {
-            for (direction c = 0; c < 3; ++c)
-            {
-                normalCoords[3*i + c] = normals[i][c];
-            }
-        }
-    }
+    const List<double> normalCoords(fileNormalCoords(tri, file, config, dict));
     in.point_normals = normalCoords.empty() ? nullptr : normalCoords.cdata();
 
     ng_surface_config cfg = config;
