@@ -82,7 +82,7 @@ Usage
         Property         | Description                              | Required | Default
         surface          | file in constant/triSurface              | yes      |
         surfaceModel     | nagata (the paper), flat or arc (cubic)  | no       | nagata
-        pointNormals     | jet, angle, equal (the paper), area, max, fit, file (OBJ vn, VTK NORMALS) | no | jet
+        pointNormals     | jet, angle, equal (the paper), area, max, fit, file (OBJ vn, VTK NORMALS, VTP Normals) | no | jet
         featureAngle     | [deg] creases are sharper, in [0,180]    | no       | 60
         flipNormals      | gap positive on the side normals face unless true | no | false
         penaltyScale     | k = penaltyScale (2mu+lambda)/h, > 0     | no       | 10

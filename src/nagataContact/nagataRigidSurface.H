@@ -22,7 +22,7 @@ Usage
         Property     | Description                               | Required | Default
         surface      | file in constant/triSurface               | yes      |
         surfaceModel | nagata (the paper), flat or arc (cubic)   | no       | nagata
-        pointNormals | jet, angle, equal (the paper), area, max, fit, file (the file's own: OBJ vn, VTK NORMALS) | no | jet
+        pointNormals | jet, angle, equal (the paper), area, max, fit, file (the file's own: OBJ vn, VTK NORMALS, VTP Normals) | no | jet
         featureAngle | [deg] sharper edges are creases, [0,180]  | no       | 60
         flipNormals  | reverse the side the gap is positive on   | no       | false
     \endtable

@@ -2,8 +2,9 @@
  * nagata/surface.h - a rigid triangulated surface smoothed by Nagata patches.
  *
  * ng_surface_build copies the caller's points and triangles, validates them,
- * computes vertex normals (split at creases), the Nagata edge coefficients
- * (guarded), one quadratic patch per triangle and the search hierarchy.  The
+ * computes vertex normals (split at creases), the edges (Nagata coefficients,
+ * guarded, or the arc model's cubic handles), one patch per triangle and the
+ * search hierarchy.  The
  * surface is then immutable: every query on a const surface is reentrant.
  *
  * Patch parametrisation (Nagata 2005, CAGD 22:327), triangle (x00,x10,x11) =
