@@ -11,6 +11,18 @@ csv_field()
         $1 == v { print $col[c] }' "$1"
 }
 
+# tube_tool_case: the compressed tube tutorial copied to ./case and entered,
+# its mesh built, one time step, the 13-facet tool written as good.stl (not
+# yet in constant/triSurface), for the surface-file checks
+tube_tool_case()
+{
+    cp -r "$top/tutorials/compressedTube" case && cd case && ./Allclean || return 1
+    mkdir -p constant/triSurface
+    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+}
+
 # mesh_of_stl file.stl: "np nt", the points (deduplicated by their text, in
 # the STL's own digits) and the triangles (from 1), for the OBJ, VTK and VTP
 # writers of the surface-format checks
@@ -592,11 +604,7 @@ EOF_P
 # only); a surface that never touches the body gives zero force.
 check_bad_surface()
 {
-    cp -r "$top/tutorials/compressedTube" case && cd case && ./Allclean
-    mkdir -p constant/triSurface
-    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
-    blockMesh > log.blockMesh 2>&1 || return 1
-    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    tube_tool_case || return 1
     surfaceConvert good.stl good.stlb > log.surfaceConvert 2>&1 || return 1
     # the files: line 4 is the first vertex, lines 2-8 the first facet
     : > empty.stl
@@ -695,11 +703,7 @@ check_bad_surface()
 # ulps apart (a CAD export) are merged with a warning, same force.
 check_file_normals()
 {
-    cp -r "$top/tutorials/compressedTube" case && cd case && ./Allclean
-    mkdir -p constant/triSurface
-    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
-    blockMesh > log.blockMesh 2>&1 || return 1
-    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    tube_tool_case || return 1
     mesh_of_stl good.stl > mesh.txt
     awk 'NR == 1 { np = $1; next } NR <= np + 1 { r = sqrt($1^2 + $2^2)
             printf "v %s %s %s\n", $1, $2, $3; n[NR - 1] = sprintf("vn %.17g %.17g 0", $1/r, $2/r); next }
@@ -771,13 +775,9 @@ check_file_normals()
 # points) within 1e-5; files cut short anywhere stop naming the file.
 check_vtp_surfaces()
 {
-    cp -r "$top/tutorials/compressedTube" case && cp writeVtp.c case/ && cd case && ./Allclean
-    mkdir -p constant/triSurface
-    gcc -O2 -std=gnu11 -o writeVtp writeVtp.c -lz -lm || { echo "FAIL: writeVtp does not build"; return 1; }
-    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 > good.stl
+    tube_tool_case || return 1
+    gcc -O2 -std=gnu11 -o writeVtp ../writeVtp.c -lz -lm || { echo "FAIL: writeVtp does not build"; return 1; }
     mesh_of_stl good.stl > mesh.txt
-    blockMesh > log.blockMesh 2>&1 || return 1
-    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
     foamDictionary -entry boundaryField.outer.pointNormals -add jet 0/D > /dev/null
     force()     # file pointNormals: the force's x and y on the last line
     {
