@@ -151,23 +151,32 @@ static void sample_near_cylinder(unsigned long long *rng, double p[3])
     p[2] = ng_shape_random(rng, 0.15, 2*TEST_PI/6 - 0.15);
 }
 
+/* The sweep on shape m with each surface setting: exact, angle and jet
+ * normals on Nagata patches, and the arc model with jet normals. */
+static void project_settings(const char *shape, const ng_shape *m, exact_gap gap,
+                             void (*sample)(unsigned long long *, double[3]))
+{
+    const ng_normal_weighting kinds[4] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE,
+                                          NG_NORMALS_JET, NG_NORMALS_JET};
+    const ng_surface_model models[4] = {NG_MODEL_NAGATA, NG_MODEL_NAGATA,
+                                        NG_MODEL_NAGATA, NG_MODEL_ARC};
+    const char *what[4] = {"exact normals", "angle normals", "jet normals", "arc model"};
+    for (int k = 0; k < 4; ++k)
+    {
+        char name[64];
+        snprintf(name, sizeof name, "%s, %s", shape, what[k]);
+        ng_surface *s = test_build(m, models[k], kinds[k]);
+        sweep_result res = project_sweep(s, gap, 1.0, sample, 4000, 400);
+        report_and_check(name, &res, 1.0);
+        ng_surface_destroy(s);
+    }
+}
+
 static void test_project_sphere(void **state)
 {
     (void)state;
     ng_shape m = ng_shape_sphere(3, 1.0);
-    ng_normal_weighting kinds[4] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE,
-                                     NG_NORMALS_JET, NG_NORMALS_JET};
-    ng_surface_model models[4] = {NG_MODEL_NAGATA, NG_MODEL_NAGATA, NG_MODEL_NAGATA,
-                                  NG_MODEL_ARC};
-    const char *names[4] = {"sphere, exact normals", "sphere, angle normals",
-                            "sphere, jet normals", "sphere, arc model"};
-    for (int k = 0; k < 4; ++k)
-    {
-        ng_surface *s = test_build(&m, models[k], kinds[k]);
-        sweep_result res = project_sweep(s, test_sphere_gap, 1.0, sample_near_sphere, 4000, 400);
-        report_and_check(names[k], &res, 1.0);
-        ng_surface_destroy(s);
-    }
+    project_settings("sphere", &m, test_sphere_gap, sample_near_sphere);
     ng_shape_free(&m);
 }
 
@@ -175,19 +184,7 @@ static void test_project_cylinder(void **state)
 {
     (void)state;
     ng_shape m = ng_shape_cylinder(48, 8, 1.0, 0, 2*TEST_PI, 2*TEST_PI/48, 0);
-    ng_normal_weighting kinds[4] = {NG_NORMALS_SUPPLIED, NG_NORMALS_ANGLE,
-                                     NG_NORMALS_JET, NG_NORMALS_JET};
-    ng_surface_model models[4] = {NG_MODEL_NAGATA, NG_MODEL_NAGATA, NG_MODEL_NAGATA,
-                                  NG_MODEL_ARC};
-    const char *names[4] = {"cylinder, exact normals", "cylinder, angle normals",
-                            "cylinder, jet normals", "cylinder, arc model"};
-    for (int k = 0; k < 4; ++k)
-    {
-        ng_surface *s = test_build(&m, models[k], kinds[k]);
-        sweep_result res = project_sweep(s, test_cylinder_gap, 1.0, sample_near_cylinder, 4000, 400);
-        report_and_check(names[k], &res, 1.0);
-        ng_surface_destroy(s);
-    }
+    project_settings("cylinder", &m, test_cylinder_gap, sample_near_cylinder);
     ng_shape_free(&m);
 }
 
