@@ -76,27 +76,13 @@ Note
     (OBJ vn, VTK NORMALS, VTP Normals); unless flipNormals is true, the gap
     is positive on the side the surface's normals face.
 
-    contactScheme implicit: an active face is a Robin condition in the
-    tool's normal direction m, through directionMixed:
-        valueFraction = f m m,  f = k/(k + (2mu+lambda) deltaCoeffs)
-        refValue      = D_b - gap m        (the displacement closing the gap)
-        refGrad       = (t_tangential - S)/(2mu+lambda)
-    with S = n.sigmaD - (2mu+lambda) snGrad(D) the explicit part, exactly as
-    tractionDisplacement sets it; inactive faces are traction free.  With
-    friction, relaxationFactor relaxes the sliding faces' friction traction.
-
-    contactScheme explicit: the paper's relaxed traction, pure Neumann.  Each
-    active face moves its pressure towards the penalty's by
-        p += rf K/(K + k) (k (-gap) - p),   K = (2mu+lambda) deltaCoeffs,
-    rf times the update that would settle the face if only the face moved
-    (friction likewise, by K/(K + kt) while sticking); released faces ease
-    off by relaxationFactor per outer iteration.
-
-    Relaxation: rf starts at relaxationFactor each time step and is halved
-    whenever the relaxed force (explicit: the normal force; implicit: the
-    sliding friction) oscillates with a growing amplitude.  The stable rf of
-    the explicit scheme is the body's local over its global compliance, the
-    same for every penalty.  The log line reports the rf a step ended with.
+    contactScheme implicit (nagataImplicitScheme): an active face is a
+    Robin condition of the penalty in the tool's normal direction, through
+    directionMixed; explicit (nagataExplicitScheme): the paper's relaxed
+    traction, pure Neumann.  relaxationFactor relaxes the implicit scheme's
+    sliding friction and the explicit scheme's traction; nagataRelaxation
+    halves it while the relaxed force oscillates, and the log line reports
+    the factor a step ended with.
 
     Evaluation points (evaluateAt): surface, the deformed face centres moved
     onto the body's smoothed boundary, the centres of Nagata patches over
@@ -106,14 +92,10 @@ Note
     points, their gaps and normals taken to the faces by inverse distance
     (the paper).
 
-    Active set: a face enters contact when its gap turns negative and leaves
-    only after its gap has exceeded releaseTolerance*h for releaseIterations
-    outer iterations in a row: the hysteresis keeps the active set from
-    cycling at a contact edge.  A face it holds (gap >= 0) is anchored where
-    it is (implicit scheme: refValue = D_b); one whose last step,
-    extrapolated by the anchor's damping (K + k)/K, would take it through
-    the surface is put on the surface instead.  searchRadius is computed
-    once, from the undeformed faces, when not given.
+    Active set (nagataActiveSet): a face enters contact when its gap turns
+    negative and leaves only after its gap has exceeded releaseTolerance*h
+    for releaseIterations outer iterations in a row.  searchRadius is
+    computed once, from the undeformed faces, when not given.
 
     trimSolverPerformance: OpenFOAM's solver performance record of a time
     step grows with every solve, and its bookkeeping is quadratic in the
@@ -143,6 +125,12 @@ Note
     the explicit scheme or friction, the relaxation factor the step ended
     with.
 
+    The parts, each a class of its own: nagataContactSettings (the
+    keywords), nagataContactState (the written fields), nagataActiveSet,
+    nagataFaceLaw (the adapter to the core's contact law),
+    nagataContactScheme (implicit, explicit: run-time selectable),
+    nagataRelaxation and nagataSolverFields (what is read of the solver).
+
 SourceFiles
     nagataContactFvPatchVectorField.C
 
@@ -156,6 +144,10 @@ SourceFiles
 #include "solidBodyMotionFunction.H"
 #include "nagataRigidSurface.H"
 #include "nagataBodySurface.H"
+#include "nagataContactSettings.H"
+#include "nagataContactState.H"
+#include "nagataContactScheme.H"
+#include "nagataRelaxation.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -193,73 +185,36 @@ public:
 
 private:
 
-    // Settings
+    //- The time step's bookkeeping (not written)
+    struct stepCounters
+    {
+        //- The time step being iterated, and the last one logged
+        label timeIndex = -1;
+        mutable label printedIndex = -1;
+        //- Outer iterations (updateCoeffs calls) of this time step
+        label iterations = 0;
+        //- Wall time spent in updateCoeffs this time step [s]
+        scalar seconds = 0;
+        //- The inverted-normals check was done
+        bool warned = false;
+    };
 
-        //- The keywords as given (written back, and the surface's key)
-        dictionary settings_;
 
-        scalar penaltyScale_;
-        scalar tangentialPenaltyScale_;
-        scalar penaltyFactor_;          // < 0: not given
-        scalar frictionCoeff_;
-        bool implicit_;
-        scalar relaxationFactor_;
-        //- Where the gap is measured on the body
-        enum class evaluation { faces, points, surface };
-        evaluation evaluateAt_;
-        scalar searchRadius_;           // < 0: automatic
-        scalar releaseTolerance_;
-        label releaseIterations_;
-        bool trimSolverPerformance_;
+    // Private Data
+
+        nagataContactSettings settings_;
+
+        autoPtr<nagataContactScheme> scheme_;
 
         //- Motion of the tool, if any
         autoPtr<solidBodyMotionFunction> motion_;
 
+        nagataContactState state_;
 
-    // State
+        nagataRelaxation relaxation_;
 
-        //- The faces' contact state: patch fields, mapped with the patch
-        struct contactState
-        {
-            //- Contact traction on the body [Pa]
-            vectorField traction;
-
-            //- Its tangential part [Pa], current iteration
-            vectorField tractionT;
-
-            //- The body point in the tool's frame, current iteration
-            vectorField position;
-
-            //- Active set (1: in contact)
-            labelField active;
-
-            //- Friction: 1 where the face slipped at its last evaluation
-            //- (it keeps slipping within NG_SLIP_BAND of the cone)
-            labelField slipping;
-
-            //- Friction history: the last converged step
-            vectorField tractionTOld;
-            vectorField positionOld;
-            labelField activeOld;
-
-            //- The gap of the last outer iteration (not written)
-            scalarField gap;
-
-            explicit contactState(const label n);
-
-            contactState(const contactState&, const fvPatchFieldMapper&);
-
-            void autoMap(const fvPatchFieldMapper&);
-
-            void rmap(const contactState&, const labelList&);
-        };
-
-        contactState state_;
-
-
-    // Not written
-
-        labelList openCount_;
+        //- The search radius in use (settings' or computed once)
+        scalar searchRadius_;
 
         //- evaluateAt surface: the body's smoothed boundary (set up on
         //- first use) and the offsets from the deformed face centres to it,
@@ -271,30 +226,17 @@ private:
         //- run that stopped) and is the next time step's
         bool offsetsPending_;
 
-        //- The relaxed force's last change (explicit scheme: normal force;
-        //- implicit: sliding friction) and the relaxation factor
-        //- (relaxationFactor, halved while that force oscillates with
-        //- growing amplitude); reset every time step
-        scalar forceChange_;
-        scalar omega_;
+        //- The patch each point was projected onto last (warm start)
         labelList warmPatch_;
-        label timeIndex_;
-        //- The time step whose summary line was printed last
-        mutable label printedIndex_;
-        //- Outer iterations (updateCoeffs calls) of the current time step
-        label iterations_;
-        //- Wall time spent in updateCoeffs this time step [s]
-        scalar seconds_;
-        //- state_.position holds the body points (read, or set at the first
-        //- iteration)
-        bool positionKnown_;
+
+        stepCounters step_;
+
         summary summary_;
-        bool warned_;
 
 
     // Private Member Functions
 
-        //- Read and check the keywords
+        //- Read and check the keywords, select the scheme and the motion
         void readSettings(const dictionary& dict);
 
         //- The surface (shared, built on first use)
@@ -310,45 +252,30 @@ private:
             const scalar radius
         );
 
-        //- Per-face stiffnesses of the body and the contact
-        struct stiffness
-        {
-            scalarField rho;            //- density (D's equation is per density)
-            scalarField twoMuLambda;    //- 2 mu + lambda, per density
-            scalarField h;              //- cell size normal to the face
-            scalarField k;              //- normal penalty
-            scalarField kt;             //- stick stiffness
-        };
+        //- Project points x (tool frame) onto the surface: gap (radius
+        //- where none is found), unit normal (global frame); counts them
+        void projectPoints
+        (
+            const pointField& x,
+            const scalar radius,
+            scalarField& g,
+            vectorField& m
+        );
 
-        //- The contact law's answer on the faces, one outer iteration
-        struct faceLaw
-        {
-            vectorField tN, tT;         //- normal and tangential traction
-            boolList stick;             //- implicit: held in the tangent plane
-            boolList stickExplicit;     //- explicit: sticking
-            vectorField stickTarget;    //- where a sticking face is held
-            vectorField slipDir;        //- a slipping face's slip direction
-            scalarField kAcross;        //- and its stiffness across it
-
-            explicit faceLaw(const label n)
-            :
-                tN(n, Zero), tT(n, Zero), stick(n, false),
-                stickExplicit(n, false), stickTarget(n, Zero),
-                slipDir(n, Zero), kAcross(n, 0)
-            {}
-        };
+        //- Point gaps and normals to the faces by inverse distance (the
+        //- paper), the points x deformed, the faces' centres xf
+        void pointsToFaces
+        (
+            const pointField& x,
+            const pointField& xf,
+            const scalarField& g,
+            const vectorField& m,
+            scalarField& gap,
+            vectorField& normal
+        ) const;
 
         //- Warn on the solver's last allowed outer iteration of a step
         void warnLastIteration();
-
-        //- FatalError unless the solver is solidDisplacementFoam's kind
-        void checkSolver() const;
-
-        //- The material and penalty stiffnesses on the faces
-        stiffness materialStiffness() const;
-
-        //- The explicit part of the traction (tractionDisplacement's)
-        vectorField explicitTraction(const scalarField& twoMuLambda) const;
 
         //- searchRadius, computed once when automatic
         scalar searchRadius();
@@ -356,51 +283,12 @@ private:
         //- Warn once when the tool's normals seem to face away
         void warnInvertedNormals(const scalarField& gap, const scalarField& h);
 
-        //- The active set, with hysteresis
-        void updateActiveSet(const scalarField& gap, const scalarField& h);
-
-        //- The contact law per face; fills the summary
-        faceLaw evaluateLaw
+        //- The summary's contact figures of this iteration
+        void record
         (
             const scalarField& gap,
-            const vectorField& m,
-            const vectorField& pos,
-            const vectorField& D0,
-            const stiffness& s
-        );
-
-        //- Face i's friction history, in the tool's frame
-        ng_contact_history history
-        (
-            const label i,
-            const septernion& motion,
-            const scalar rho
-        ) const;
-
-        //- Implicit scheme: relax the sliding faces' explicit friction
-        void relaxSlidingFriction(faceLaw& law, const scalarField& rho);
-
-        //- Implicit scheme: the Robin coefficients
-        void setImplicitCoefficients
-        (
-            const faceLaw& law,
-            const scalarField& gap,
-            const scalarField& gapPrev,
-            const vectorField& m,
-            const vectorField& D0,
-            const vectorField& S,
-            const stiffness& s
-        );
-
-        //- Explicit scheme: the paper's relaxed traction
-        void setExplicitTraction
-        (
-            faceLaw& law,
-            const scalarField& gap,
-            const vectorField& m,
-            const vectorField& D0,
-            const vectorField& S,
-            const stiffness& s
+            const nagataFaceLaw& law,
+            const nagataStiffness& s
         );
 
         //- Start of a new time step: commit the friction history, log
@@ -422,11 +310,6 @@ private:
         //- centres, with evaluateAt surface moved onto the body's smoothed
         //- boundary (offsets computed at the first call of a time step)
         tmp<pointField> bodyFacePoints();
-
-        //- Halve the relaxation factor, not below floor, when the relaxed
-        //- force (change dF, total F, this processor's parts) oscillates
-        //- with growing amplitude
-        void watchRelaxation(scalar dF, scalar F, const scalar floor);
 
         //- Drop the field's solves so far from the mesh's solver
         //- performance dictionary (the coming solve is kept)
@@ -510,7 +393,7 @@ public:
         //- Active set (1 in contact)
         const labelField& active() const
         {
-            return state_.active;
+            return state_.active.active();
         }
 
         //- The latest iteration's figures, this processor
@@ -538,7 +421,7 @@ public:
         //- Coulomb coefficient
         scalar frictionCoeff() const
         {
-            return frictionCoeff_;
+            return settings_.frictionCoeff;
         }
 
         // Mapping

@@ -20,6 +20,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "wordList.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -35,6 +36,21 @@ namespace nagataKeywords
         const wordList& allowed,
         const label deflt
     );
+
+    //- The same for a keyword whose values an Enum names
+    template<class EnumType>
+    EnumType readChoice
+    (
+        const dictionary& dict,
+        const word& keyword,
+        const Enum<EnumType>& names,
+        const EnumType deflt
+    )
+    {
+        const label i =
+            readChoice(dict, keyword, names.names(), names.find(deflt));
+        return names[names.names()[i]];
+    }
 
     //- Whole-number keyword in [lo, hi]: FatalIOError naming keyword
     //- and value when not a whole number or outside the range

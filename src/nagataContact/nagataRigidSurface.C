@@ -31,35 +31,60 @@ namespace Foam
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
 
+const Foam::Enum<ng_surface_model>
+Foam::nagataRigidSurface::surfaceModelNames
+({
+    {NG_MODEL_NAGATA, "nagata"},
+    {NG_MODEL_FLAT, "flat"},
+    {NG_MODEL_ARC, "arc"},
+});
+
+
+const Foam::Enum<ng_normal_weighting>
+Foam::nagataRigidSurface::pointNormalsNames
+({
+    {NG_NORMALS_JET, "jet"},
+    {NG_NORMALS_ANGLE, "angle"},
+    {NG_NORMALS_EQUAL, "equal"},
+    {NG_NORMALS_AREA, "area"},
+    {NG_NORMALS_MAX, "max"},
+    {NG_NORMALS_FIT, "fit"},
+    {NG_NORMALS_SUPPLIED, "file"},
+});
+
+
 const Foam::wordList& Foam::nagataRigidSurface::modelNames()
 {
-    // in the order of ng_surface_model
-    static const wordList names({"nagata", "flat", "arc"});
-    return names;
+    return surfaceModelNames.names();
 }
 
 
 ng_surface_config Foam::nagataRigidSurface::readConfig(const dictionary& dict)
 {
+    using nagataKeywords::readChoice;
     ng_surface_config cfg = ng_surface_config_default();
-    cfg.model = ng_surface_model
-    (
-        nagataKeywords::readChoice(dict, "surfaceModel", modelNames(), 0)
-    );
-    const ng_normal_weighting normals[] =
-        {NG_NORMALS_JET, NG_NORMALS_ANGLE, NG_NORMALS_EQUAL, NG_NORMALS_AREA,
-         NG_NORMALS_MAX, NG_NORMALS_FIT, NG_NORMALS_SUPPLIED};
-    cfg.normals = normals
-    [
-        nagataKeywords::readChoice
-        (
-            dict, "pointNormals",
-            wordList({"jet", "angle", "equal", "area", "max", "fit", "file"}), 0
-        )
-    ];
+    cfg.model =
+        readChoice(dict, "surfaceModel", surfaceModelNames, NG_MODEL_NAGATA);
+    cfg.normals =
+        readChoice(dict, "pointNormals", pointNormalsNames, NG_NORMALS_JET);
     cfg.feature_angle = nagataKeywords::readScalar(dict, "featureAngle", 60, 0, 180);
     cfg.flip_normals = dict.getOrDefault<bool>("flipNormals", false);
     return cfg;
+}
+
+
+void Foam::nagataRigidSurface::writeConfig
+(
+    dictionary& dict,
+    const fileName& surface,
+    const ng_surface_config& config
+)
+{
+    dict.add("surface", surface, true);
+    dict.add("surfaceModel", surfaceModelNames[config.model], true);
+    dict.add("pointNormals", pointNormalsNames[config.normals], true);
+    dict.add("featureAngle", config.feature_angle, true);
+    dict.add("flipNormals", Switch(bool(config.flip_normals)), true);
 }
 
 

@@ -53,6 +53,8 @@ SourceFiles
 #include "dictionary.H"
 #include "fileName.H"
 #include "pointField.H"
+#include "Enum.H"
+#include "Switch.H"
 
 #include "nagata/nagata.h"
 
@@ -111,8 +113,20 @@ public:
         //- The build settings from dict (keywords above), checked
         static ng_surface_config readConfig(const dictionary& dict);
 
+        //- The surfaceModel and pointNormals words
+        static const Enum<ng_surface_model> surfaceModelNames;
+        static const Enum<ng_normal_weighting> pointNormalsNames;
+
         //- The surfaceModel words, in the order of ng_surface_model
         static const wordList& modelNames();
+
+        //- The keywords readConfig reads, with surface, into dict
+        static void writeConfig
+        (
+            dictionary& dict,
+            const fileName& surface,
+            const ng_surface_config& config
+        );
 
         //- The shared surface of dict's "surface" file and settings:
         //- found in, or added to, the registry of runTime
