@@ -1166,6 +1166,18 @@ check_restart()
     foamDictionary -entry endTime -set 6 system/controlDict > /dev/null
     foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
     solidDisplacementFoam > log.second 2>&1 || return 1
+    # the restart read the settings as written back from the members, the
+    # defaults included (0/D gives none of these)
+    local key want got
+    for key in contactScheme=implicit relaxationFactor=0.5 evaluateAt=surface \
+        releaseIterations=10 surfaceModel=nagata pointNormals=jet flipNormals=false
+    do
+        want=${key#*=}
+        key=${key%%=*}
+        got=$(foamDictionary -entry "boundaryField.bottom.$key" -value 3/D 2>/dev/null)
+        [ "$got" = "$want" ] || { echo "written $key: '$got', expected '$want'"; return 1; }
+        ! grep -q "^ *$key " 0/D || { echo "0/D sets $key: not a default"; return 1; }
+    done
     local a b c
     a=$(grep -c 'Solving for Dx' full/log.solidDisplacementFoam)
     b=$(grep -c 'Solving for Dx' log.first)
@@ -1182,7 +1194,7 @@ check_restart()
         { x = $1; y = $2; s = (x > 0 ? x : -x); if (s > dmax) dmax = s
           d = x - y; if (d < 0) d = -d; if (d > ddiff) ddiff = d; n++ }
         END {
-            printf "restart at t = 3: forces differ by %.2e relative, D by %.2e relative (%d values); outer iterations %d uninterrupted, %d + %d restarted\n", fdiff/fmax, ddiff/dmax, n, a, b, c
+            printf "settings written with their defaults; restart at t = 3: forces differ by %.2e relative, D by %.2e relative (%d values); outer iterations %d uninterrupted, %d + %d restarted\n", fdiff/fmax, ddiff/dmax, n, a, b, c
             exit !(fdiff <= 1e-10*fmax && ddiff <= 1e-10*dmax && n > 0)
         }' forces.txt D.txt
 }
