@@ -78,6 +78,14 @@ ng_status ng_contact_evaluate(const ng_contact_law *law, double gap,
         out->across_stiffness = limit/mag;
         out->slipping = 1;
     }
+    else
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            out->stick_offset[i] =
+                out->history_t[i]/law->tangential_penalty - out->slip[i];
+        }
+    }
     memcpy(out->traction_t, trial, sizeof trial);
     ng_axpy(out->traction, 1, trial, out->traction);
     return NG_OK;

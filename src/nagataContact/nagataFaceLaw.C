@@ -90,8 +90,7 @@ ng_contact_history Foam::nagataFaceLaw::history
 }
 
 
-// A sticking face is held where the trial t = history - kt slip stays the
-// traction: D_t - slip + carried/kt
+// A sticking face is held at the core's stick target, D_t + stick_offset
 void Foam::nagataFaceLaw::store
 (
     const label i,
@@ -113,8 +112,7 @@ void Foam::nagataFaceLaw::store
     if (frictional && res.active && !res.slipping)
     {
         held[i] = true;
-        stickTarget[i] =
-            ((I - sqr(m)) & D0) - global(res.slip) + global(res.history_t)/kt;
+        stickTarget[i] = ((I - sqr(m)) & D0) + global(res.stick_offset);
     }
     else if (frictional && res.active && mag(tT[i]) > 0)
     {

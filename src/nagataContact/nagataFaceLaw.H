@@ -11,7 +11,7 @@ Description
     transported friction history, stick target) and back, in the tool's
     frame for the friction history.
 
-    Faces that stick (with friction) are held at the tangential displacement
+    Faces that stick (with friction) are held at the core's stick target,
     D_t - slip + t_history/kt, where the trial traction stays the traction:
     an implicit scheme sets a Robin condition there like the normal one (an
     explicit stick spring kt would need a relaxation factor below the body's

@@ -212,6 +212,52 @@ static void test_moving_tool_drags(void **state)
     assert_true(r.slipping && fabs(r.traction_t[0] - 0.2) < 1e-15);
 }
 
+/* The stick target: a tangential spring k_t anchored at the body point plus
+ * stick_offset gives the trial traction there, and the law's traction at
+ * any other stuck position x' (t = k_t (x + offset - x') in the tangent
+ * plane), also on a tilted plane where the history is carried over; a
+ * slipping point has none. */
+static void test_stick_offset(void **state)
+{
+    (void)state;
+    ng_contact_law law = {1e3, 100, 0.5};       /* p = 1: limit 0.5 */
+    const double s = sin(0.1), c = cos(0.1);
+    const double normals[2][3] = {{0, 0, 1}, {s, 0, c}};
+    for (int k = 0; k < 2; ++k)
+    {
+        const double *m = normals[k];
+        ng_contact_history h = {{0.2, 0, 0}, {0, 0, 0}, 0};
+        const double x[3] = {1e-3, 5e-4, 0}, x2[3] = {1.2e-3, 6e-4, 0};
+        ng_contact_result r, r2;
+        assert_int_equal(ng_contact_evaluate(&law, -1e-3, m, x, &h, &r), NG_OK);
+        assert_int_equal(ng_contact_evaluate(&law, -1e-3, m, x2, &h, &r2), NG_OK);
+        assert_false(r.slipping || r2.slipping);
+        double err = 0, err2 = 0, spring[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            spring[i] = law.tangential_penalty*(x[i] + r.stick_offset[i] - x2[i]);
+        }
+        const double sn = spring[0]*m[0] + spring[1]*m[1] + spring[2]*m[2];
+        for (int i = 0; i < 3; ++i)
+        {
+            spring[i] -= sn*m[i];                       /* tangent plane */
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+            err = fmax(err, fabs(law.tangential_penalty*r.stick_offset[i] - r.traction_t[i]));
+            err2 = fmax(err2, fabs(spring[i] - r2.traction_t[i]));
+        }
+        REPORT("normal %d: k_t offset - t %.1e, spring at x' - t(x') %.1e", k, err, err2);
+        assert_true(err < 2e-16 && err2 < 2e-16);
+    }
+    ng_contact_history h = {{0, 0, 0}, {0, 0, 0}, 0};
+    const double far[3] = {0, 0.02, 0};
+    ng_contact_result r;
+    assert_int_equal(ng_contact_evaluate(&law, -1e-3, up, far, &h, &r), NG_OK);
+    assert_true(r.slipping && r.stick_offset[0] == 0 && r.stick_offset[1] == 0
+                && r.stick_offset[2] == 0);
+}
+
 static void test_invalid_law(void **state)
 {
     (void)state;
@@ -240,6 +286,7 @@ int run_contact_tests(void)
         cmocka_unit_test(test_trial_on_the_cone_slips),
         cmocka_unit_test(test_history_on_new_plane),
         cmocka_unit_test(test_moving_tool_drags),
+        cmocka_unit_test(test_stick_offset),
         cmocka_unit_test(test_invalid_law),
     };
     return cmocka_run_group_tests_name("contact", tests, NULL, NULL);

@@ -62,6 +62,12 @@ typedef struct ng_contact_result
      * history given; zero otherwise): t_trial = history_t - k_t slip. */
     double slip[3];
     double history_t[3];
+    /* Where a sticking point is held (friction > 0, not slipping): its
+     * tangential displacement plus this offset, -slip + history_t/k_t.  A
+     * tangential spring k_t anchored there gives t_trial at the current
+     * position, and the trial's response to any other one: the implicit
+     * (Robin) form of the stick.  Zero otherwise. */
+    double stick_offset[3];
 } ng_contact_result;
 
 /*
