@@ -511,9 +511,16 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         beginTimeStep();
     }
     warnLastIteration();
-    nagataSolverFields::check(*this);
-    const nagataStiffness s(nagataSolverFields::stiffness(patch(), settings_));
-    const vectorField S(nagataSolverFields::explicitTraction(*this, s.twoMuLambda));
+    const nagataSolverFields::formulation form = nagataSolverFields::check(*this);
+    const bool finiteStrain =
+        form == nagataSolverFields::formulation::finiteStrain;
+    const nagataStiffness s
+    (
+        finiteStrain
+      ? nagataSolverFields::stiffness(patch(), settings_, &deformedPatchPoints()())
+      : nagataSolverFields::stiffness(patch(), settings_)
+    );
+    const vectorField S(nagataSolverFields::explicitTraction(*this, s.twoMuLambda, form));
 
     const vectorField D0(*this);
     const scalar radius = searchRadius();

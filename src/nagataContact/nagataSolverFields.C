@@ -8,33 +8,41 @@
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-void Foam::nagataSolverFields::check(const fvPatchVectorField& field)
+Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
+(
+    const fvPatchVectorField& field
+)
 {
     const objectRegistry& db = field.db();
     const word& patchName = field.patch().name();
-    if
-    (
-        !db.foundObject<IOdictionary>("mechanicalProperties")
-     || !db.foundObject<volSymmTensorField>("sigmaD")
-     || !db.foundObject<volScalarField>("rho")
-    )
-    {
-        FatalErrorInFunction
-            << "nagataContact on patch " << patchName << " of field "
-            << field.internalField().name() << " needs mechanicalProperties,"
-            << " rho, E, nu and sigmaD, which this solver does not provide:"
-            << " use solidDisplacementFoam"
-            << exit(FatalError);
-    }
     if (field.internalField().name() == "Dcorr")
     {
         FatalErrorInFunction
             << "nagataContact on patch " << patchName << " of field "
             << "Dcorr: solidEquilibriumDisplacementFoam solves for a"
             << " displacement correction, which nagataContact does not"
-            << " support: use solidDisplacementFoam"
+            << " support: use solidDisplacementFoam or"
+            << " finiteStrainDisplacementFoam"
             << exit(FatalError);
     }
+    const bool smallStrain = db.foundObject<volSymmTensorField>("sigmaD");
+    const bool finiteStrain = db.foundObject<volTensorField>("PD");
+    if
+    (
+        !db.foundObject<IOdictionary>("mechanicalProperties")
+     || !db.foundObject<volScalarField>("rho")
+     || smallStrain == finiteStrain
+    )
+    {
+        FatalErrorInFunction
+            << "nagataContact on patch " << patchName << " of field "
+            << field.internalField().name() << " needs mechanicalProperties,"
+            << " rho, E, nu and either sigmaD (small strain) or PD (finite"
+            << " strain), which this solver does not provide: use"
+            << " solidDisplacementFoam or finiteStrainDisplacementFoam"
+            << exit(FatalError);
+    }
+    return smallStrain ? formulation::smallStrain : formulation::finiteStrain;
 }
 
 
@@ -44,7 +52,8 @@ void Foam::nagataSolverFields::check(const fvPatchVectorField& field)
 Foam::nagataStiffness Foam::nagataSolverFields::stiffness
 (
     const fvPatch& patch,
-    const nagataContactSettings& settings
+    const nagataContactSettings& settings,
+    const pointField* deformedPoints
 )
 {
     const dictionary& mechanicalProperties =
@@ -77,6 +86,11 @@ Foam::nagataStiffness Foam::nagataSolverFields::stiffness
     (
         min(k, settings.tangentialPenaltyScale*twoMuLambda/h)
     );
+    if (deformedPoints)
+    {
+        const scalarField a(areaRatio(patch, *deformedPoints));
+        return nagataStiffness{rho, twoMuLambda, h, a*k, a*kt};
+    }
     return nagataStiffness{rho, twoMuLambda, h, k, kt};
 }
 
@@ -84,18 +98,26 @@ Foam::nagataStiffness Foam::nagataSolverFields::stiffness
 Foam::tmp<Foam::vectorField> Foam::nagataSolverFields::explicitTraction
 (
     const fvPatchVectorField& field,
-    const scalarField& twoMuLambda
+    const scalarField& twoMuLambda,
+    const formulation form
 )
 {
     const fvPatch& patch = field.patch();
     const vectorField n(patch.nf());
+    // the plain snGrad of the face values, not directionMixed's
+    const vectorField KsnGrad
+    (
+        twoMuLambda*field.fvPatchField<vector>::snGrad()
+    );
+    if (form == formulation::finiteStrain)
+    {
+        const fvPatchField<tensor>& PD =
+            patch.lookupPatchField<volTensorField, tensor>("PD");
+        return tmp<vectorField>(new vectorField((n & PD) - KsnGrad));
+    }
     const fvPatchField<symmTensor>& sigmaD =
         patch.lookupPatchField<volSymmTensorField, symmTensor>("sigmaD");
-    // the plain snGrad of the face values, not directionMixed's
-    tmp<vectorField> tS
-    (
-        (n & sigmaD) - twoMuLambda*field.fvPatchField<vector>::snGrad()
-    );
+    tmp<vectorField> tS(new vectorField((n & sigmaD) - KsnGrad));
     const objectRegistry& db = field.db();
     if (db.foundObject<IOdictionary>("thermalProperties"))
     {
@@ -111,6 +133,24 @@ Foam::tmp<Foam::vectorField> Foam::nagataSolverFields::explicitTraction
         }
     }
     return tS;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::nagataSolverFields::areaRatio
+(
+    const fvPatch& patch,
+    const pointField& deformedPoints
+)
+{
+    // both areas by the same rule, so that no deformation gives 1 exactly
+    const faceList& faces = patch.patch().localFaces();
+    const pointField& points = patch.patch().localPoints();
+    tmp<scalarField> tratio(new scalarField(faces.size()));
+    forAll(faces, i)
+    {
+        tratio.ref()[i] = faces[i].mag(deformedPoints)/faces[i].mag(points);
+    }
+    return tratio;
 }
 
 

@@ -8,8 +8,20 @@ Description
     What the condition reads of the solver, in one place: the material
     (mechanicalProperties, rho, E, nu, as solidDisplacementFoam registers
     them), the stiffnesses it derives from it, and the explicit part of the
-    boundary traction, n.sigmaD - (2mu+lambda) snGrad(D) (thermal stress
-    included), exactly as tractionDisplacement takes it.
+    boundary traction, n.S - (2mu+lambda) snGrad(D), exactly as the
+    solver's tractionDisplacement takes it.
+
+    The solver's formulation is found from the stress it registers:
+    - sigmaD (solidDisplacementFoam, finiteStrainDisplacementFoam's
+      linearElastic): small strain, S = sigmaD (thermal stress included);
+    - PD (finiteStrainDisplacementFoam's neoHookean): total Lagrangian finite
+      strain, S = PD, the first Piola-Kirchhoff stress, so n.S is the
+      traction per undeformed area.  The contact pressure p = k (-gap) acts
+      on the deformed area da; by Nanson's formula n da = J F^-T N dA the
+      traction per undeformed area is p (da/dA) m.  The condition takes
+      da/dA from the deformed patch faces (the discrete Nanson ratio) and
+      scales the penalties k and kt by it: every traction of the contact
+      law is then per undeformed area, as the D equation's.
 
 SourceFiles
     nagataSolverFields.C
@@ -30,22 +42,35 @@ namespace Foam
 namespace nagataSolverFields
 {
 
-    //- FatalError unless the solver provides what the condition reads
-    //- (solidDisplacementFoam does; field is the condition's field)
-    void check(const fvPatchVectorField& field);
+    //- How the solver's equation of D is written
+    enum class formulation { smallStrain, finiteStrain };
 
-    //- The material and penalty stiffnesses on the patch's faces
+    //- The solver's formulation; FatalError unless it provides what the
+    //- condition reads (field is the condition's field)
+    formulation check(const fvPatchVectorField& field);
+
+    //- The material and penalty stiffnesses on the patch's faces; with
+    //- deformed points (finite strain), the penalties per undeformed area
     nagataStiffness stiffness
     (
         const fvPatch& patch,
-        const nagataContactSettings& settings
+        const nagataContactSettings& settings,
+        const pointField* deformedPoints = nullptr
     );
 
     //- The explicit part of the traction, per density, for field's snGrad
     tmp<vectorField> explicitTraction
     (
         const fvPatchVectorField& field,
-        const scalarField& twoMuLambda
+        const scalarField& twoMuLambda,
+        const formulation form
+    );
+
+    //- da/dA of the patch's faces: deformed over undeformed area
+    tmp<scalarField> areaRatio
+    (
+        const fvPatch& patch,
+        const pointField& deformedPoints
     );
 
 } // End namespace nagataSolverFields
