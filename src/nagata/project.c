@@ -249,6 +249,183 @@ static void finish(const ng_surface *surf, ng_index t, const double s[2],
     out->gap = (out->beyond_boundary || rn >= 0) ? out->distance : -out->distance;
 }
 
+/* The outcomes of one Newton iteration on a patch. */
+enum
+{
+    NG_STEP_MOVED = 0,      /* moved by more than the tolerance */
+    NG_STEP_CONVERGED,      /* moved by less: converged after this step */
+    NG_STEP_STATIONARY,     /* not moved: a KKT vertex, or no descent left */
+    NG_STEP_COLLAPSED       /* not moved: no 2D step on a collapsed patch */
+};
+
+/* The convergence tolerance on patch t: step_tol times the patch size plus
+ * the round-off of the coordinates (8 ulp of the largest of p and the
+ * corners), which is also returned in *roundoff. */
+static double patch_tolerance(const ng_surface *surf, ng_index t, const double p[3],
+                              double step_tol, double *roundoff)
+{
+    const ng_index *v = surf->tris + 3*t;
+    double h = surf->size[t];
+    double coord = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
+    for (int k = 0; k < 3; ++k)
+    {
+        const double *x = surf->points + 3*v[k];
+        coord = fmax(coord, fmax(fmax(fabs(x[0]), fabs(x[1])), fabs(x[2])));
+    }
+    *roundoff = 8*DBL_EPSILON*coord;
+    return step_tol*h + *roundoff;
+}
+
+/* The active bounds at s: those it sits on with the gradient g pointing
+ * outward (g.inward > 0); flags in active[], returns their number. */
+static int active_bounds(const double s[2], const double g[2], int active[3])
+{
+    int n_active = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        if (on_bound(s, k)
+         && g[0]*inward[k][0] + g[1]*inward[k][1] > 0)
+        {
+            active[k] = 1;
+            ++n_active;
+        }
+    }
+    return n_active;
+}
+
+/* The Newton direction d in the free subspace and its ratio-test step
+ * alpha.  A direction blocked by a bound the point sits on (alpha = 0, d
+ * pointing out through it) makes that bound active too, and the direction
+ * is taken again in the smaller subspace; stops at two active bounds (a
+ * vertex).  Returns newton_direction's collapsed flag. */
+static int free_direction(const ng_patch_eval *e, const double r[3], const double s[2],
+                          int active[3], int *n_active, double d[2], double *alpha)
+{
+    int collapsed = 0;
+    while (*n_active < 2)
+    {
+        collapsed = newton_direction(e, r, active, *n_active, d);
+        *alpha = max_step(s, d);
+        if (*alpha > 0)
+        {
+            break;
+        }
+        int blocked = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+            if (!active[k] && on_bound(s, k)
+             && d[0]*inward[k][0] + d[1]*inward[k][1] < 0)
+            {
+                active[k] = 1;
+                ++*n_active;
+                blocked = 1;
+                break;
+            }
+        }
+        if (!blocked)
+        {
+            break;
+        }
+    }
+    return collapsed;
+}
+
+/* Backtracking (Armijo) along d from s: alpha halved, at most 60 times,
+ * until f(trial) <= f0 + 1e-4 alpha slope plus the round-off allowance;
+ * each trial point clamped into the domain.  The last trial is returned. */
+static void armijo_step(const ng_surface *surf, ng_index t, const double p[3],
+                        const double s[2], const double d[2], double alpha,
+                        double slope, double f0, double allowance, double trial[2])
+{
+    for (int half = 0; half < 60; ++half)
+    {
+        trial[0] = s[0] + alpha*d[0];
+        trial[1] = s[1] + alpha*d[1];
+        clamp_domain(trial);
+        if (0.5*dist2_at(surf, t, trial, p)
+            <= f0 + 1e-4*alpha*slope + allowance)
+        {
+            break;
+        }
+        alpha *= 0.5;
+    }
+}
+
+/* One iteration of the constrained Newton method of ng_project_on_patch
+ * from s (updated in place): active bounds, the direction in the free
+ * subspace, the line search, and the physical length of the move compared
+ * with tol.  Returns an NG_STEP_ outcome. */
+static int newton_iteration(const ng_surface *surf, ng_index t, const double p[3],
+                            double roundoff, double tol, double s[2])
+{
+    ng_patch_eval e;
+    ng_patch_evaluate(surf, t, s[0], s[1], &e);
+    double r[3];
+    ng_sub(e.x, p, r);
+    double g[2] = {ng_dot(e.x_eta, r), ng_dot(e.x_zeta, r)};
+
+    int active[3] = {0, 0, 0};
+    int n_active = active_bounds(s, g, active);
+    double d[2] = {0, 0}, alpha = 0;
+    int collapsed = free_direction(&e, r, s, active, &n_active, d, &alpha);
+    if (n_active >= 2)
+    {
+        return NG_STEP_STATIONARY; /* a vertex where both edges push outward */
+    }
+    if (collapsed)
+    {
+        return NG_STEP_COLLAPSED; /* d = 0 here is no sign of a minimum */
+    }
+
+    double slope = g[0]*d[0] + g[1]*d[1];
+    if (!(slope < 0))
+    {
+        return NG_STEP_STATIONARY; /* no descent left: stationary to round-off */
+    }
+    double f0 = 0.5*ng_dot(r, r);
+    double allowance = ng_norm(r)*roundoff + roundoff*roundoff;
+    double trial[2];
+    armijo_step(surf, t, p, s, d, alpha, slope, f0, allowance, trial);
+    double move[3];
+    for (int i = 0; i < 3; ++i)
+    {
+        move[i] = (trial[0] - s[0])*e.x_eta[i] + (trial[1] - s[1])*e.x_zeta[i];
+    }
+    s[0] = trial[0];
+    s[1] = trial[1];
+    return ng_norm(move) <= tol ? NG_STEP_CONVERGED : NG_STEP_MOVED;
+}
+
+/* Newton iterations from s until converged, collapsed or max_iterations;
+ * the iterations counted are those that took a line-search step.  Sets
+ * out->iterations, out->collapsed and NG_ERR_MAXITER in out->status. */
+static void newton_on_patch(const ng_surface *surf, ng_index t, const double p[3],
+                            const ng_project_config *cfg, double roundoff,
+                            double tol, double s[2], ng_projection *out)
+{
+    int converged = 0, it = 0;
+    for (; it < cfg->max_iterations && !converged; ++it)
+    {
+        int step = newton_iteration(surf, t, p, roundoff, tol, s);
+        if (step == NG_STEP_STATIONARY)
+        {
+            converged = 1;
+            break;
+        }
+        if (step == NG_STEP_COLLAPSED)
+        {
+            out->collapsed = 1;
+            break;
+        }
+        converged = step == NG_STEP_CONVERGED;
+    }
+    out->iterations = it;
+    if (!converged && !out->collapsed)
+    {
+        out->status = NG_ERR_MAXITER;
+    }
+}
+
 /*
  * Constrained Newton on one patch.  f(s) = |x(s) - P|^2/2 over the closed
  * triangle; gradient g_a = x_a.r and Hessian H_ab = x_a.x_b + x_ab.r with
@@ -271,15 +448,8 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
     ng_project_config def = ng_project_config_default();
     const ng_project_config *cfg = config ? config : &def;
     const ng_index *v = surf->tris + 3*t;
-    double h = surf->size[t];
-    double coord = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
-    for (int k = 0; k < 3; ++k)
-    {
-        const double *x = surf->points + 3*v[k];
-        coord = fmax(coord, fmax(fmax(fabs(x[0]), fabs(x[1])), fabs(x[2])));
-    }
-    double roundoff = 8*DBL_EPSILON*coord;
-    double tol = cfg->step_tol*h + roundoff;
+    double roundoff;
+    double tol = patch_tolerance(surf, t, p, cfg->step_tol, &roundoff);
 
     double s[2];
     flat_closest(surf->points + 3*v[0], surf->points + 3*v[1],
@@ -291,104 +461,7 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
 
     if (surf->config.model != NG_MODEL_FLAT)
     {
-        int converged = 0, it = 0;
-        for (; it < cfg->max_iterations && !converged; ++it)
-        {
-            ng_patch_eval e;
-            ng_patch_evaluate(surf, t, s[0], s[1], &e);
-            double r[3];
-            ng_sub(e.x, p, r);
-            double g[2] = {ng_dot(e.x_eta, r), ng_dot(e.x_zeta, r)};
-
-            /* active bounds: on them with the gradient pointing outward */
-            int active[3] = {0, 0, 0}, n_active = 0;
-            for (int k = 0; k < 3; ++k)
-            {
-                if (on_bound(s, k)
-                 && g[0]*inward[k][0] + g[1]*inward[k][1] > 0)
-                {
-                    active[k] = 1;
-                    ++n_active;
-                }
-            }
-            double d[2] = {0, 0}, alpha = 0;
-            int collapsed = 0;
-            /* a Newton direction blocked by a bound the point sits on makes
-             * that bound active too */
-            while (n_active < 2)
-            {
-                collapsed = newton_direction(&e, r, active, n_active, d);
-                alpha = max_step(s, d);
-                if (alpha > 0)
-                {
-                    break;
-                }
-                int blocked = 0;
-                for (int k = 0; k < 3; ++k)
-                {
-                    if (!active[k] && on_bound(s, k)
-                     && d[0]*inward[k][0] + d[1]*inward[k][1] < 0)
-                    {
-                        active[k] = 1;
-                        ++n_active;
-                        blocked = 1;
-                        break;
-                    }
-                }
-                if (!blocked)
-                {
-                    break;
-                }
-            }
-            if (n_active >= 2)
-            {
-                converged = 1; /* a vertex where both edges push outward */
-                break;
-            }
-            if (collapsed)
-            {
-                out->collapsed = 1; /* d = 0 here is no sign of a minimum */
-                break;
-            }
-
-            double slope = g[0]*d[0] + g[1]*d[1];
-            if (!(slope < 0))
-            {
-                converged = 1; /* no descent left: stationary to round-off */
-                break;
-            }
-            double f0 = 0.5*ng_dot(r, r);
-            double allowance = ng_norm(r)*roundoff + roundoff*roundoff;
-            double trial[2];
-            for (int half = 0; half < 60; ++half)
-            {
-                trial[0] = s[0] + alpha*d[0];
-                trial[1] = s[1] + alpha*d[1];
-                clamp_domain(trial);
-                if (0.5*dist2_at(surf, t, trial, p)
-                    <= f0 + 1e-4*alpha*slope + allowance)
-                {
-                    break;
-                }
-                alpha *= 0.5;
-            }
-            double move[3];
-            for (int i = 0; i < 3; ++i)
-            {
-                move[i] = (trial[0] - s[0])*e.x_eta[i] + (trial[1] - s[1])*e.x_zeta[i];
-            }
-            s[0] = trial[0];
-            s[1] = trial[1];
-            if (ng_norm(move) <= tol)
-            {
-                converged = 1;
-            }
-        }
-        out->iterations = it;
-        if (!converged && !out->collapsed)
-        {
-            out->status = NG_ERR_MAXITER;
-        }
+        newton_on_patch(surf, t, p, cfg, roundoff, tol, s, out);
     }
     finish(surf, t, s, p, tol, out);
     return out->status;
@@ -425,6 +498,85 @@ static void not_found(const double p[3], double radius, ng_status status,
     out->distance = out->gap = radius;
 }
 
+/* The state of a search for the closest patch: the best projection so far
+ * (valid once have is set), the distance that prunes the search (the
+ * radius while the best is collapsed or there is none) and the count of
+ * patches tested. */
+typedef struct search_state
+{
+    const ng_surface *surf;
+    const double *p;
+    double radius;
+    const ng_project_config *cfg;
+    ng_projection best, trial;
+    int have, tested;
+    double best_d;
+} search_state;
+
+/* Project on patch t and keep it when it beats the best so far. */
+static void try_patch(search_state *q, ng_index t)
+{
+    ng_project_on_patch(q->surf, t, q->p, q->cfg, &q->trial);
+    ++q->tested;
+    if (beats(&q->trial, q->radius, q->have, &q->best))
+    {
+        q->best = q->trial;
+        q->best_d = q->trial.collapsed ? q->radius : q->trial.distance;
+        q->have = 1;
+    }
+}
+
+/* The paper's search: every patch whose box and separating axes come
+ * within the radius (ng_patch_may_touch), the warm patch excepted. */
+static void search_brute_force(search_state *q, ng_index warm_patch)
+{
+    const ng_surface *surf = q->surf;
+    for (size_t t = 0; t < surf->n_tris; ++t)
+    {
+        if ((ng_index)t == warm_patch || !ng_patch_may_touch(surf, (ng_index)t, q->p, q->radius))
+        {
+            continue;
+        }
+        try_patch(q, (ng_index)t);
+    }
+}
+
+/* The BVH search: depth-first, nearer child first, nodes and patches
+ * pruned by the best distance so far, the warm patch excepted. */
+static void search_bvh(search_state *q, ng_index warm_patch)
+{
+    const ng_surface *surf = q->surf;
+    const double *p = q->p;
+    size_t stack[NG_STACK_DEPTH], depth = 0;
+    stack[depth++] = 0;
+    while (depth)
+    {
+        const ng_bvh_node *node = &surf->nodes[stack[--depth]];
+        if (ng_box_dist2(node->lo, node->hi, p) > q->best_d*q->best_d)
+        {
+            continue;
+        }
+        if (node->count == 0)
+        {
+            const ng_bvh_node *a = &surf->nodes[node->first];
+            const ng_bvh_node *b = a + 1;
+            int near_first = ng_box_dist2(a->lo, a->hi, p) <= ng_box_dist2(b->lo, b->hi, p);
+            stack[depth++] = (size_t)node->first + (near_first ? 1 : 0);
+            stack[depth++] = (size_t)node->first + (near_first ? 0 : 1);
+            continue;
+        }
+        for (ng_index j = node->first; j < node->first + node->count; ++j)
+        {
+            ng_index t = surf->order[j];
+            if (t == warm_patch || !ng_patch_may_touch(surf, t, p, q->best_d))
+            {
+                continue;
+            }
+            try_patch(q, t);
+        }
+    }
+}
+
 ng_status ng_project_point(const ng_surface *surf, const double p[3], double radius,
                            ng_index warm_patch, const ng_project_config *config,
                            ng_projection *out)
@@ -444,20 +596,18 @@ ng_status ng_project_point(const ng_surface *surf, const double p[3], double rad
         return NG_ERR_INVALID;
     }
 
-    ng_projection best, trial;
-    int have = 0, tested = 0;
-    double best_d = radius;
+    search_state q;
+    q.surf = surf;
+    q.p = p;
+    q.radius = radius;
+    q.cfg = cfg;
+    q.have = 0;
+    q.tested = 0;
+    q.best_d = radius;
 
     if (warm_patch >= 0 && (size_t)warm_patch < surf->n_tris)
     {
-        ng_project_on_patch(surf, warm_patch, p, cfg, &trial);
-        ++tested;
-        if (beats(&trial, radius, have, &best))
-        {
-            best = trial;
-            best_d = trial.collapsed ? radius : trial.distance;
-            have = 1;
-        }
+        try_patch(&q, warm_patch);
     }
     else
     {
@@ -466,69 +616,20 @@ ng_status ng_project_point(const ng_surface *surf, const double p[3], double rad
 
     if (cfg->search == NG_SEARCH_BRUTE_FORCE)
     {
-        for (size_t t = 0; t < surf->n_tris; ++t)
-        {
-            if ((ng_index)t == warm_patch || !ng_patch_may_touch(surf, (ng_index)t, p, radius))
-            {
-                continue;
-            }
-            ng_project_on_patch(surf, (ng_index)t, p, cfg, &trial);
-            ++tested;
-            if (beats(&trial, radius, have, &best))
-            {
-                best = trial;
-                best_d = trial.collapsed ? radius : trial.distance;
-                have = 1;
-            }
-        }
+        search_brute_force(&q, warm_patch);
     }
     else
     {
-        /* depth-first, nearer child first, pruned by the best distance so far */
-        size_t stack[NG_STACK_DEPTH], depth = 0;
-        stack[depth++] = 0;
-        while (depth)
-        {
-            const ng_bvh_node *node = &surf->nodes[stack[--depth]];
-            if (ng_box_dist2(node->lo, node->hi, p) > best_d*best_d)
-            {
-                continue;
-            }
-            if (node->count == 0)
-            {
-                const ng_bvh_node *a = &surf->nodes[node->first];
-                const ng_bvh_node *b = a + 1;
-                int near_first = ng_box_dist2(a->lo, a->hi, p) <= ng_box_dist2(b->lo, b->hi, p);
-                stack[depth++] = (size_t)node->first + (near_first ? 1 : 0);
-                stack[depth++] = (size_t)node->first + (near_first ? 0 : 1);
-                continue;
-            }
-            for (ng_index j = node->first; j < node->first + node->count; ++j)
-            {
-                ng_index t = surf->order[j];
-                if (t == warm_patch || !ng_patch_may_touch(surf, t, p, best_d))
-                {
-                    continue;
-                }
-                ng_project_on_patch(surf, t, p, cfg, &trial);
-                ++tested;
-                if (beats(&trial, radius, have, &best))
-                {
-                    best = trial;
-                    best_d = trial.collapsed ? radius : trial.distance;
-                    have = 1;
-                }
-            }
-        }
+        search_bvh(&q, warm_patch);
     }
 
-    if (!have)
+    if (!q.have)
     {
         not_found(p, radius, NG_NOT_FOUND, out);
-        out->patches_tested = tested;
+        out->patches_tested = q.tested;
         return NG_NOT_FOUND;
     }
-    *out = best;
-    out->patches_tested = tested;
+    *out = q.best;
+    out->patches_tested = q.tested;
     return out->status;
 }
