@@ -210,6 +210,108 @@ done:
     return st;
 }
 
+/* Half-edge h of a triangle runs from tris[h] to the triangle's next point. */
+static ng_index half_edge_end(const ng_surface *s, size_t h)
+{
+    return s->tris[3*(h/3) + (h%3 + 1)%3];
+}
+
+/* The half-edges bucketed by their smaller vertex, in compressed rows: the
+ * half-edges of bucket i are bucket[start[i] .. start[i + 1]).  Sets every
+ * tri_edges and neighbours entry to -1 on the way. */
+static ng_status bucket_half_edges(ng_surface *s, size_t *start, size_t *bucket)
+{
+    size_t np = s->n_points, nh = 3*s->n_tris;
+    for (size_t h = 0; h < nh; ++h)
+    {
+        ng_index a = s->tris[h], b = half_edge_end(s, h);
+        start[(a < b ? a : b) + 1]++;
+        s->tri_edges[h] = -1;
+        s->neighbours[h] = -1;
+    }
+    for (size_t i = 0; i < np; ++i)
+    {
+        start[i + 1] += start[i];
+    }
+    size_t *fill = malloc((np + 1)*sizeof *fill);
+    if (!fill)
+    {
+        return NG_ERR_NOMEM;
+    }
+    memcpy(fill, start, (np + 1)*sizeof *fill);
+    for (size_t h = 0; h < nh; ++h)
+    {
+        ng_index a = s->tris[h], b = half_edge_end(s, h);
+        bucket[fill[a < b ? a : b]++] = h;
+    }
+    free(fill);
+    return NG_OK;
+}
+
+/* Edge number e for the half-edge bucket[j] and its mates among the later
+ * half-edges of its bucket (which ends at bucket[end]): the half-edges on
+ * the same two points, made neighbours.  A second mate is non-manifold; a
+ * mate running the same way is an orientation error when strict. */
+static ng_status match_half_edge(ng_surface *s, const size_t *bucket, size_t j,
+                                 size_t end, ng_index e, int strict,
+                                 long *bad, long *other)
+{
+    size_t h = bucket[j];
+    ng_index a = s->tris[h], b = half_edge_end(s, h);
+    s->tri_edges[h] = e;
+    int mates = 0;
+    for (size_t k = j + 1; k < end; ++k)
+    {
+        size_t g = bucket[k];
+        ng_index c = s->tris[g], d = half_edge_end(s, g);
+        if (!((c == a && d == b) || (c == b && d == a)))
+        {
+            continue;
+        }
+        if (++mates > 1)
+        {
+            *bad = (long)(g/3);
+            *other = (long)(h/3);
+            return NG_ERR_NONMANIFOLD;
+        }
+        if (c == a && strict)
+        {
+            *bad = (long)(g/3);
+            *other = (long)(h/3);
+            return NG_ERR_ORIENTATION;
+        }
+        s->tri_edges[g] = e;
+        s->neighbours[h] = (ng_index)(g/3);
+        s->neighbours[g] = (ng_index)(h/3);
+    }
+    return NG_OK;
+}
+
+/* The edge flags, the edge coefficients (zero) and the boundary marks:
+ * a half-edge without a neighbour is an open boundary edge, and both its
+ * points are boundary points. */
+static ng_status mark_boundary(ng_surface *s)
+{
+    size_t n_edges = s->n_edges, nh = 3*s->n_tris;
+    s->edge_flags = calloc(n_edges ? n_edges : 1, 1);
+    s->edge_c = calloc(3*(n_edges ? n_edges : 1), sizeof *s->edge_c);
+    s->point_on_boundary = calloc(s->n_points, 1);
+    if (!s->edge_flags || !s->edge_c || !s->point_on_boundary)
+    {
+        return NG_ERR_NOMEM;
+    }
+    for (size_t h = 0; h < nh; ++h)
+    {
+        if (s->neighbours[h] < 0)
+        {
+            s->edge_flags[s->tri_edges[h]] |= NG_EDGE_BOUNDARY;
+            s->point_on_boundary[s->tris[h]] = 1;
+            s->point_on_boundary[half_edge_end(s, h)] = 1;
+        }
+    }
+    return NG_OK;
+}
+
 /*
  * Edges from half-edges without sorting: half-edges are bucketed by their
  * smaller vertex (compressed rows), then matched within the bucket.  An edge
@@ -230,32 +332,9 @@ static ng_status build_edges(ng_surface *s, int strict, long *bad, long *other)
         st = NG_ERR_NOMEM;
         goto done;
     }
-
-    for (size_t h = 0; h < nh; ++h)
+    if ((st = bucket_half_edges(s, start, bucket)) != NG_OK)
     {
-        ng_index a = s->tris[h], b = s->tris[3*(h/3) + (h%3 + 1)%3];
-        start[(a < b ? a : b) + 1]++;
-        s->tri_edges[h] = -1;
-        s->neighbours[h] = -1;
-    }
-    for (size_t i = 0; i < np; ++i)
-    {
-        start[i + 1] += start[i];
-    }
-    {
-        size_t *fill = malloc((np + 1)*sizeof *fill);
-        if (!fill)
-        {
-            st = NG_ERR_NOMEM;
-            goto done;
-        }
-        memcpy(fill, start, (np + 1)*sizeof *fill);
-        for (size_t h = 0; h < nh; ++h)
-        {
-            ng_index a = s->tris[h], b = s->tris[3*(h/3) + (h%3 + 1)%3];
-            bucket[fill[a < b ? a : b]++] = h;
-        }
-        free(fill);
+        goto done;
     }
 
     size_t n_edges = 0;
@@ -263,62 +342,21 @@ static ng_status build_edges(ng_surface *s, int strict, long *bad, long *other)
     {
         for (size_t j = start[i]; j < start[i + 1]; ++j)
         {
-            size_t h = bucket[j];
-            if (s->tri_edges[h] >= 0)
+            if (s->tri_edges[bucket[j]] >= 0)
             {
                 continue;
             }
-            ng_index a = s->tris[h], b = s->tris[3*(h/3) + (h%3 + 1)%3];
-            s->tri_edges[h] = (ng_index)n_edges;
-            int mates = 0;
-            for (size_t k = j + 1; k < start[i + 1]; ++k)
+            st = match_half_edge(s, bucket, j, start[i + 1], (ng_index)n_edges,
+                                 strict, bad, other);
+            if (st != NG_OK)
             {
-                size_t g = bucket[k];
-                ng_index c = s->tris[g], d = s->tris[3*(g/3) + (g%3 + 1)%3];
-                if (!((c == a && d == b) || (c == b && d == a)))
-                {
-                    continue;
-                }
-                if (++mates > 1)
-                {
-                    *bad = (long)(g/3);
-                    *other = (long)(h/3);
-                    st = NG_ERR_NONMANIFOLD;
-                    goto done;
-                }
-                if (c == a && strict)
-                {
-                    *bad = (long)(g/3);
-                    *other = (long)(h/3);
-                    st = NG_ERR_ORIENTATION;
-                    goto done;
-                }
-                s->tri_edges[g] = (ng_index)n_edges;
-                s->neighbours[h] = (ng_index)(g/3);
-                s->neighbours[g] = (ng_index)(h/3);
+                goto done;
             }
             ++n_edges;
         }
     }
     s->n_edges = n_edges;
-
-    s->edge_flags = calloc(n_edges ? n_edges : 1, 1);
-    s->edge_c = calloc(3*(n_edges ? n_edges : 1), sizeof *s->edge_c);
-    s->point_on_boundary = calloc(np, 1);
-    if (!s->edge_flags || !s->edge_c || !s->point_on_boundary)
-    {
-        st = NG_ERR_NOMEM;
-        goto done;
-    }
-    for (size_t h = 0; h < nh; ++h)
-    {
-        if (s->neighbours[h] < 0)
-        {
-            s->edge_flags[s->tri_edges[h]] |= NG_EDGE_BOUNDARY;
-            s->point_on_boundary[s->tris[h]] = 1;
-            s->point_on_boundary[s->tris[3*(h/3) + (h%3 + 1)%3]] = 1;
-        }
-    }
+    st = mark_boundary(s);
 
 done:
     free(start);
@@ -353,6 +391,63 @@ static int same_direction(const ng_surface *s, size_t t, int k, ng_index u)
     return 0;
 }
 
+/* Twice the area of triangle t: |(x1 - x0) x (x2 - x0)|. */
+static double triangle_area2(const ng_surface *s, size_t t)
+{
+    double e1[3], e2[3], n[3];
+    ng_sub(s->points + 3*s->tris[3*t + 1], s->points + 3*s->tris[3*t], e1);
+    ng_sub(s->points + 3*s->tris[3*t + 2], s->points + 3*s->tris[3*t], e2);
+    ng_cross(e1, e2, n);
+    return ng_norm(n);
+}
+
+/* The flip bits of the connected piece of triangle seed, by a breadth-first
+ * walk appending its triangles to queue from *tail: flip[u] = flip[t] xor
+ * (u and t run the same way along their edge); a triangle reached with
+ * both bits is a Moebius strip (NG_ERR_ORIENTATION).  The bits are then
+ * inverted if the flipped triangles hold the larger area. */
+static ng_status orient_piece(const ng_surface *s, size_t seed, signed char *flip,
+                              size_t *queue, size_t *tail, long *bad, long *other)
+{
+    size_t piece = *tail, head = *tail;
+    double kept = 0, flipped = 0;
+    flip[seed] = 0;
+    queue[(*tail)++] = seed;
+    while (head < *tail)
+    {
+        size_t t = queue[head++];
+        *(flip[t] ? &flipped : &kept) += triangle_area2(s, t);
+        for (int k = 0; k < 3; ++k)
+        {
+            ng_index u = s->neighbours[3*t + k];
+            if (u < 0)
+            {
+                continue;
+            }
+            signed char want = (signed char)(flip[t] ^ same_direction(s, t, k, u));
+            if (flip[u] < 0)
+            {
+                flip[u] = want;
+                queue[(*tail)++] = (size_t)u;
+            }
+            else if (flip[u] != want)
+            {
+                *bad = (long)u;
+                *other = (long)t;
+                return NG_ERR_ORIENTATION;
+            }
+        }
+    }
+    if (flipped > kept)
+    {
+        for (size_t q = piece; q < *tail; ++q)
+        {
+            flip[queue[q]] ^= 1;
+        }
+    }
+    return NG_OK;
+}
+
 /*
  * Consistent orientation (config.orient_consistently), on edges built with
  * strict = 0.  A breadth-first walk over each connected piece gives every
@@ -378,50 +473,10 @@ static ng_status orient_consistently(ng_surface *s, size_t *n_flipped, long *bad
     size_t tail = 0;
     for (size_t seed = 0; seed < nt; ++seed)
     {
-        if (flip[seed] >= 0)
+        if (flip[seed] < 0
+         && (st = orient_piece(s, seed, flip, queue, &tail, bad, other)) != NG_OK)
         {
-            continue;
-        }
-        size_t piece = tail, head = tail;
-        double kept = 0, flipped = 0;
-        flip[seed] = 0;
-        queue[tail++] = seed;
-        while (head < tail)
-        {
-            size_t t = queue[head++];
-            double e1[3], e2[3], n[3];
-            ng_sub(s->points + 3*s->tris[3*t + 1], s->points + 3*s->tris[3*t], e1);
-            ng_sub(s->points + 3*s->tris[3*t + 2], s->points + 3*s->tris[3*t], e2);
-            ng_cross(e1, e2, n);
-            *(flip[t] ? &flipped : &kept) += ng_norm(n);
-            for (int k = 0; k < 3; ++k)
-            {
-                ng_index u = s->neighbours[3*t + k];
-                if (u < 0)
-                {
-                    continue;
-                }
-                signed char want = (signed char)(flip[t] ^ same_direction(s, t, k, u));
-                if (flip[u] < 0)
-                {
-                    flip[u] = want;
-                    queue[tail++] = (size_t)u;
-                }
-                else if (flip[u] != want)
-                {
-                    *bad = (long)u;
-                    *other = (long)t;
-                    st = NG_ERR_ORIENTATION;
-                    goto done;
-                }
-            }
-        }
-        if (flipped > kept)
-        {
-            for (size_t q = piece; q < tail; ++q)
-            {
-                flip[queue[q]] ^= 1;
-            }
+            goto done;
         }
     }
     for (size_t t = 0; t < nt; ++t)
@@ -485,6 +540,104 @@ static void compute_info(ng_surface *s)
     }
 }
 
+/* The arguments and the input: sizes within the index type, the config
+ * valid, point normals when they are to be used, then the points, the
+ * triangles, the use of every point and distinct triangles (the first
+ * failure, with the items it names in info). */
+static ng_status validate_input(const ng_surface_input *in, ng_surface **out,
+                                const ng_surface_config *cfg, ng_surface_info *info)
+{
+    ng_status st;
+    if (!out || !in || !in->points || !in->triangles || in->n_points == 0
+     || in->n_triangles == 0 || in->n_triangles > (size_t)INT32_MAX/3
+     || in->n_points > (size_t)INT32_MAX || !config_is_valid(cfg)
+     || (cfg->normals == NG_NORMALS_SUPPLIED && !in->point_normals))
+    {
+        return NG_ERR_INVALID;
+    }
+    if ((st = validate_points(in, &info->bad_item)) != NG_OK
+     || (st = validate_triangles(in, cfg->zero_area_tol, &info->bad_item)) != NG_OK
+     || (st = validate_usage(in, &info->bad_item)) != NG_OK
+     || (st = validate_distinct(in, &info->bad_item, &info->other_item)) != NG_OK)
+    {
+        return st;
+    }
+    return NG_OK;
+}
+
+/* A new surface holding copies of the input's points and triangles (the
+ * caller keeps its arrays); NULL in *out only when it could not be
+ * allocated at all. */
+static ng_status copy_input(const ng_surface_input *in, const ng_surface_config *cfg,
+                            ng_surface **out)
+{
+    ng_surface *s = *out = calloc(1, sizeof *s);
+    if (!s)
+    {
+        return NG_ERR_NOMEM;
+    }
+    s->config = *cfg;
+    s->n_points = in->n_points;
+    s->n_tris = in->n_triangles;
+    s->points = malloc(3*s->n_points*sizeof *s->points);
+    s->tris = malloc(3*s->n_tris*sizeof *s->tris);
+    if (!s->points || !s->tris)
+    {
+        return NG_ERR_NOMEM;
+    }
+    memcpy(s->points, in->points, 3*s->n_points*sizeof *s->points);
+    memcpy(s->tris, in->triangles, 3*s->n_tris*sizeof *s->tris);
+    return NG_OK;
+}
+
+/* The arrays of the patches, the arc model's handles and nets, and the
+ * search boxes, before ng_build_patches fills them. */
+static ng_status allocate_patches(ng_surface *s)
+{
+    int arc = s->config.model == NG_MODEL_ARC;
+    s->coeff_stride = arc ? 30 : 18;
+    s->coeff = malloc(s->coeff_stride*s->n_tris*sizeof *s->coeff);
+    if (arc)
+    {
+        s->edge_h = malloc(6*(s->n_edges ? s->n_edges : 1)*sizeof *s->edge_h);
+        s->net = malloc(30*s->n_tris*sizeof *s->net);
+        if (!s->edge_h || !s->net)
+        {
+            return NG_ERR_NOMEM;
+        }
+    }
+    s->flat_normal = malloc(3*s->n_tris*sizeof *s->flat_normal);
+    s->boxes = malloc(6*s->n_tris*sizeof *s->boxes);
+    s->size = malloc(s->n_tris*sizeof *s->size);
+    if (!s->coeff || !s->flat_normal || !s->boxes || !s->size)
+    {
+        return NG_ERR_NOMEM;
+    }
+    return NG_OK;
+}
+
+/* The build in its order: edges (strict unless the triangles are to be
+ * oriented), the orientation, the corner normals, the patches and the
+ * BVH.  Failures name their items in info. */
+static ng_status build_surface(ng_surface *s, const ng_surface_input *in,
+                               size_t *n_flipped, ng_surface_info *info)
+{
+    const ng_surface_config *cfg = &s->config;
+    ng_status st;
+    if ((st = build_edges(s, !cfg->orient_consistently, &info->bad_item,
+                          &info->other_item)) != NG_OK
+     || (cfg->orient_consistently
+      && (st = orient_consistently(s, n_flipped, &info->bad_item,
+                                   &info->other_item)) != NG_OK)
+     || (st = ng_build_corner_normals(s, in->point_normals, &info->bad_item)) != NG_OK
+     || (st = allocate_patches(s)) != NG_OK)
+    {
+        return st;
+    }
+    ng_build_patches(s);
+    return ng_bvh_build(s);
+}
+
 ng_status ng_surface_build(const ng_surface_input *in,
                            const ng_surface_config *config,
                            ng_surface **out, ng_surface_info *info)
@@ -501,74 +654,10 @@ ng_status ng_surface_build(const ng_surface_input *in,
         *out = NULL;
     }
     ng_surface_config cfg = config ? *config : ng_surface_config_default();
-    if (!out || !in || !in->points || !in->triangles || in->n_points == 0
-     || in->n_triangles == 0 || in->n_triangles > (size_t)INT32_MAX/3
-     || in->n_points > (size_t)INT32_MAX || !config_is_valid(&cfg)
-     || (cfg.normals == NG_NORMALS_SUPPLIED && !in->point_normals))
-    {
-        st = NG_ERR_INVALID;
-        goto done;
-    }
-    if ((st = validate_points(in, &local.bad_item)) != NG_OK
-     || (st = validate_triangles(in, cfg.zero_area_tol, &local.bad_item)) != NG_OK
-     || (st = validate_usage(in, &local.bad_item)) != NG_OK
-     || (st = validate_distinct(in, &local.bad_item, &local.other_item)) != NG_OK)
-    {
-        goto done;
-    }
-
-    s = calloc(1, sizeof *s);
-    if (!s)
-    {
-        st = NG_ERR_NOMEM;
-        goto done;
-    }
-    s->config = cfg;
-    s->n_points = in->n_points;
-    s->n_tris = in->n_triangles;
-    s->points = malloc(3*s->n_points*sizeof *s->points);
-    s->tris = malloc(3*s->n_tris*sizeof *s->tris);
-    if (!s->points || !s->tris)
-    {
-        st = NG_ERR_NOMEM;
-        goto done;
-    }
-    memcpy(s->points, in->points, 3*s->n_points*sizeof *s->points);
-    memcpy(s->tris, in->triangles, 3*s->n_tris*sizeof *s->tris);
-
     size_t n_flipped = 0;
-    if ((st = build_edges(s, !cfg.orient_consistently, &local.bad_item,
-                          &local.other_item)) != NG_OK
-     || (cfg.orient_consistently
-      && (st = orient_consistently(s, &n_flipped, &local.bad_item,
-                                   &local.other_item)) != NG_OK)
-     || (st = ng_build_corner_normals(s, in->point_normals, &local.bad_item)) != NG_OK)
-    {
-        goto done;
-    }
-    int arc = cfg.model == NG_MODEL_ARC;
-    s->coeff_stride = arc ? 30 : 18;
-    s->coeff = malloc(s->coeff_stride*s->n_tris*sizeof *s->coeff);
-    if (arc)
-    {
-        s->edge_h = malloc(6*(s->n_edges ? s->n_edges : 1)*sizeof *s->edge_h);
-        s->net = malloc(30*s->n_tris*sizeof *s->net);
-        if (!s->edge_h || !s->net)
-        {
-            st = NG_ERR_NOMEM;
-            goto done;
-        }
-    }
-    s->flat_normal = malloc(3*s->n_tris*sizeof *s->flat_normal);
-    s->boxes = malloc(6*s->n_tris*sizeof *s->boxes);
-    s->size = malloc(s->n_tris*sizeof *s->size);
-    if (!s->coeff || !s->flat_normal || !s->boxes || !s->size)
-    {
-        st = NG_ERR_NOMEM;
-        goto done;
-    }
-    ng_build_patches(s);
-    if ((st = ng_bvh_build(s)) != NG_OK)
+    if ((st = validate_input(in, out, &cfg, &local)) != NG_OK
+     || (st = copy_input(in, &cfg, &s)) != NG_OK
+     || (st = build_surface(s, in, &n_flipped, &local)) != NG_OK)
     {
         goto done;
     }
