@@ -123,6 +123,88 @@ static int balanced_along(const ng_surface *s, const size_t *start,
 }
 
 /*
+ * The normal equations of a boundary group's correction delta = x0 t1 +
+ * x1 t2 in the tangent plane of its base normal n0 (file comment): one row
+ * (t1.d, t2.d | -(n0 + n_w).d) per unit chord d from v to a neighbour w of
+ * the group (root entry i) whose fan is balanced along d, accumulated as
+ * m = (m00, m01, m11) and r = (r0, r1).
+ */
+static void chord_equations(const ng_surface *s, const size_t *start,
+                            const size_t *entries, const ng_index *group,
+                            size_t v, size_t i, const double *old,
+                            const double t1[3], const double t2[3],
+                            double m[3], double r[2])
+{
+    const double *n0 = old + 3*entries[i];
+    double m00 = 0, m01 = 0, m11 = 0, r0 = 0, r1 = 0;
+    for (size_t j = start[v]; j < start[v + 1]; ++j)
+    {
+        if (group[j] != group[i])
+        {
+            continue;
+        }
+        size_t t = entries[j]/3;
+        int k = (int)(entries[j]%3);
+        for (int o = 1; o <= 2; ++o)
+        {
+            int kw = (k + o)%3;
+            size_t w = (size_t)s->tris[3*t + kw];
+            const double *nw = old + 9*t + 3*kw;
+            double d[3], sum[3];
+            ng_sub(s->points + 3*w, s->points + 3*v, d);
+            ng_normalise(d);
+            if (!balanced_along(s, start, entries, w, d))
+            {
+                continue;
+            }
+            sum[0] = n0[0] + nw[0];
+            sum[1] = n0[1] + nw[1];
+            sum[2] = n0[2] + nw[2];
+            double a0 = ng_dot(t1, d), a1 = ng_dot(t2, d);
+            double b = -ng_dot(sum, d);
+            m00 += a0*a0;
+            m01 += a0*a1;
+            m11 += a1*a1;
+            r0 += a0*b;
+            r1 += a1*b;
+        }
+    }
+    m[0] = m00;
+    m[1] = m01;
+    m[2] = m11;
+    r[0] = r0;
+    r[1] = r1;
+}
+
+/* The corrected normal n = (n0 + x0 t1 + x1 t2)/|...|, (x0, x1) solving
+ * the normal equations (m, r) regularised by 1e-9 of their trace; n0 where
+ * they are singular or the correction is not a tilt (beyond ~35 degrees). */
+static void tilted_normal(const double n0[3], const double t1[3], const double t2[3],
+                          const double m[3], const double r[2], double n[3])
+{
+    double m00 = m[0], m01 = m[1], m11 = m[2], r0 = r[0], r1 = r[1];
+    double eps = 1e-9*(m00 + m11) + 1e-300;
+    m00 += eps;
+    m11 += eps;
+    double det = m00*m11 - m01*m01;
+    memcpy(n, n0, 3*sizeof *n);
+    if (det > 0)
+    {
+        double x0 = (m11*r0 - m01*r1)/det;
+        double x1 = (m00*r1 - m01*r0)/det;
+        /* a correction beyond ~35 degrees is not a tilt: keep n0 */
+        if (x0*x0 + x1*x1 < 0.5)
+        {
+            for (int c = 0; c < 3; ++c)
+            {
+                n[c] += x0*t1[c] + x1*t2[c];
+            }
+            ng_normalise(n);
+        }
+    }
+}
+
+/*
  * One Jacobi sweep of the boundary correction over the corners listed in
  * fan (start/entries/group per point): reads old, writes new.
  */
@@ -144,61 +226,10 @@ static void boundary_sweep(const ng_surface *s, const size_t *start,
                 continue; /* one pass per group: its root entry */
             }
             const double *n0 = old + 3*entries[i];
-            double t1[3], t2[3];
+            double t1[3], t2[3], m[3], r[2], n[3];
             ng_tangent_basis(n0, t1, t2);
-            double m00 = 0, m01 = 0, m11 = 0, r0 = 0, r1 = 0;
-            for (size_t j = start[v]; j < start[v + 1]; ++j)
-            {
-                if (group[j] != group[i])
-                {
-                    continue;
-                }
-                size_t t = entries[j]/3;
-                int k = (int)(entries[j]%3);
-                for (int o = 1; o <= 2; ++o)
-                {
-                    int kw = (k + o)%3;
-                    size_t w = (size_t)s->tris[3*t + kw];
-                    const double *nw = old + 9*t + 3*kw;
-                    double d[3], sum[3];
-                    ng_sub(s->points + 3*w, s->points + 3*v, d);
-                    ng_normalise(d);
-                    if (!balanced_along(s, start, entries, w, d))
-                    {
-                        continue;
-                    }
-                    sum[0] = n0[0] + nw[0];
-                    sum[1] = n0[1] + nw[1];
-                    sum[2] = n0[2] + nw[2];
-                    double a0 = ng_dot(t1, d), a1 = ng_dot(t2, d);
-                    double b = -ng_dot(sum, d);
-                    m00 += a0*a0;
-                    m01 += a0*a1;
-                    m11 += a1*a1;
-                    r0 += a0*b;
-                    r1 += a1*b;
-                }
-            }
-            double eps = 1e-9*(m00 + m11) + 1e-300;
-            m00 += eps;
-            m11 += eps;
-            double det = m00*m11 - m01*m01;
-            double n[3];
-            memcpy(n, n0, sizeof n);
-            if (det > 0)
-            {
-                double x0 = (m11*r0 - m01*r1)/det;
-                double x1 = (m00*r1 - m01*r0)/det;
-                /* a correction beyond ~35 degrees is not a tilt: keep n0 */
-                if (x0*x0 + x1*x1 < 0.5)
-                {
-                    for (int c = 0; c < 3; ++c)
-                    {
-                        n[c] += x0*t1[c] + x1*t2[c];
-                    }
-                    ng_normalise(n);
-                }
-            }
+            chord_equations(s, start, entries, group, v, i, old, t1, t2, m, r);
+            tilted_normal(n0, t1, t2, m, r, n);
             for (size_t j = start[v]; j < start[v + 1]; ++j)
             {
                 if (group[j] == group[i])
@@ -210,23 +241,15 @@ static void boundary_sweep(const ng_surface *s, const size_t *start,
     }
 }
 
-/*
- * Normal from a quadratic fit (the osculating paraboloid): in the frame of
- * the weighted normal n0 at point v, the group's neighbours q are fitted by
- * h = a u^2 + b u w + c w^2 + d u + e w (u, w their tangent coordinates, h
- * their height along n0, weights 1/|q - v|^2) and the normal is that of the
- * fitted surface at v, (-d, -e, 1).  A weighted mean of face normals is
- * only first-order accurate on irregular triangulations (it sees the
- * triangles, not the surface); the fit is exact for quadrics through v and
- * second-order in general.  Needs five neighbours: fewer (open boundaries)
- * keep n0.
- */
-static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
-                       size_t first, size_t m, const ng_index *parent,
-                       ng_index root, double n[3])
+/* The weighted normal equations A (5 x 5, right-hand side in column 5) of
+ * the quadratic fit of fit_normal: one row (u^2, u w, w^2, u, w | h) per
+ * distinct neighbour q of the group (root) at v, at most 64, weighted by
+ * 1/|q - v|^2, in the frame (t1, t2, n).  Returns the number of neighbours. */
+static int fit_equations(const ng_surface *s, size_t v, const size_t *entries,
+                         size_t first, size_t m, const ng_index *parent,
+                         ng_index root, const double n[3], const double t1[3],
+                         const double t2[3], double A[5][6])
 {
-    double t1[3], t2[3], A[5][6] = {{0}};
-    ng_tangent_basis(n, t1, t2);
     ng_index seen[64];
     int n_seen = 0;
     for (size_t j = 0; j < m; ++j)
@@ -264,11 +287,15 @@ static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
             }
         }
     }
-    if (n_seen < 5)
-    {
-        return;
-    }
-    /* Gaussian elimination with partial pivoting on the 5x5 normal equations */
+    return n_seen;
+}
+
+/* Gaussian elimination with partial pivoting on the 5x5 normal equations
+ * A (overwritten), then back substitution into x.  Returns 0 when a pivot
+ * falls below 1e-12 of the diagonal's scale: the neighbours lie on a line
+ * or a conic. */
+static int solve_fit(double A[5][6], double x[5])
+{
     for (int c = 0; c < 5; ++c)
     {
         int piv = c;
@@ -278,7 +305,7 @@ static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
         }
         if (!(fabs(A[piv][c]) > 1e-12*(fabs(A[0][0]) + fabs(A[2][2]) + fabs(A[3][3]))))
         {
-            return; /* neighbours on a line or a conic: keep n0 */
+            return 0;
         }
         for (int k = 0; k < 6; ++k)
         {
@@ -290,12 +317,40 @@ static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
             for (int k = c; k < 6; ++k) A[r][k] -= f*A[c][k];
         }
     }
-    double x[5];
     for (int r = 4; r >= 0; --r)
     {
         double sum = A[r][5];
         for (int k = r + 1; k < 5; ++k) sum -= A[r][k]*x[k];
         x[r] = sum/A[r][r];
+    }
+    return 1;
+}
+
+/*
+ * Normal from a quadratic fit (the osculating paraboloid): in the frame of
+ * the weighted normal n0 at point v, the group's neighbours q are fitted by
+ * h = a u^2 + b u w + c w^2 + d u + e w (u, w their tangent coordinates, h
+ * their height along n0, weights 1/|q - v|^2) and the normal is that of the
+ * fitted surface at v, (-d, -e, 1).  A weighted mean of face normals is
+ * only first-order accurate on irregular triangulations (it sees the
+ * triangles, not the surface); the fit is exact for quadrics through v and
+ * second-order in general.  Needs five neighbours: fewer (open boundaries)
+ * keep n0.
+ */
+static void fit_normal(const ng_surface *s, size_t v, const size_t *entries,
+                       size_t first, size_t m, const ng_index *parent,
+                       ng_index root, double n[3])
+{
+    double t1[3], t2[3], A[5][6] = {{0}};
+    ng_tangent_basis(n, t1, t2);
+    if (fit_equations(s, v, entries, first, m, parent, root, n, t1, t2, A) < 5)
+    {
+        return;
+    }
+    double x[5];
+    if (!solve_fit(A, x))
+    {
+        return; /* neighbours on a line or a conic: keep n0 */
     }
     double fitted[3];
     for (int i = 0; i < 3; ++i)
