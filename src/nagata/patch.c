@@ -527,7 +527,10 @@ static void arc_monomials(const double net[30], double *q)
     }
 }
 
-void ng_build_patches(ng_surface *s)
+/* The curve of every edge once, from the first triangle that has it: the
+ * Nagata coefficient or the arc model's handles.  Bit 7 of edge_flags marks
+ * the edges done and is cleared after. */
+static void build_edge_curves(ng_surface *s)
 {
     size_t nt = s->n_tris;
     unsigned char *done = s->edge_flags; /* reuse: bit 7 marks computed edges */
@@ -554,58 +557,91 @@ void ng_build_patches(ng_surface *s)
     {
         done[e] &= 0x7f;
     }
+}
 
-    for (size_t t = 0; t < nt; ++t)
+/*
+ * The monomial coefficients of patch t.  Nagata (2005), with the edge
+ * coefficients c1, c2, c3 of sides t0-t1, t1-t2, t0-t2:
+ *     c00 = x00, c10 = x10 - x00 - c1, c01 = x11 - x10 + c1 - c3,
+ *     c11 = c3 - c1 - c2, c20 = c1, c02 = c2;
+ * the arc model's from its cubic net (arc_net, arc_monomials).
+ */
+static void patch_coefficients(ng_surface *s, size_t t)
+{
+    const ng_index *v = s->tris + 3*t;
+    const double *x00 = s->points + 3*v[0];
+    const double *x10 = s->points + 3*v[1];
+    const double *x11 = s->points + 3*v[2];
+    const double *c1 = s->edge_c + 3*s->tri_edges[3*t + 0];
+    const double *c2 = s->edge_c + 3*s->tri_edges[3*t + 1];
+    const double *c3 = s->edge_c + 3*s->tri_edges[3*t + 2];
+    double *q = s->coeff + s->coeff_stride*t;
+    if (s->config.model == NG_MODEL_ARC)
     {
-        const ng_index *v = s->tris + 3*t;
-        const double *x00 = s->points + 3*v[0];
-        const double *x10 = s->points + 3*v[1];
-        const double *x11 = s->points + 3*v[2];
-        const double *c1 = s->edge_c + 3*s->tri_edges[3*t + 0];
-        const double *c2 = s->edge_c + 3*s->tri_edges[3*t + 1];
-        const double *c3 = s->edge_c + 3*s->tri_edges[3*t + 2];
-        double *q = s->coeff + s->coeff_stride*t;
-        if (s->config.model == NG_MODEL_ARC)
-        {
-            arc_net(s, t, s->net + 30*t);
-            arc_monomials(s->net + 30*t, q);
-        }
-        else
-        {
-            for (int i = 0; i < 3; ++i)
-            {
-                q[0 + i] = x00[i];                              /* c00 */
-                q[3 + i] = x10[i] - x00[i] - c1[i];             /* c10 */
-                q[6 + i] = x11[i] - x10[i] + c1[i] - c3[i];     /* c01 */
-                q[9 + i] = c3[i] - c1[i] - c2[i];               /* c11 */
-                q[12 + i] = c1[i];                              /* c20 */
-                q[15 + i] = c2[i];                              /* c02 */
-            }
-        }
-
-        double ab[3], ac[3], bc[3], *n = s->flat_normal + 3*t;
-        ng_sub(x10, x00, ab);
-        ng_sub(x11, x00, ac);
-        ng_sub(x11, x10, bc);
-        ng_cross(ab, ac, n);
-        ng_normalise(n);
-        if (s->config.flip_normals)
-        {
-            ng_scale(n, -1);
-        }
-        s->size[t] = sqrt(fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc))));
-
-        double *lo = s->boxes + 6*t, *hi = lo + 3, cp[10][3];
-        int n_cp = ng_patch_net(s, (ng_index)t, cp);
+        arc_net(s, t, s->net + 30*t);
+        arc_monomials(s->net + 30*t, q);
+    }
+    else
+    {
         for (int i = 0; i < 3; ++i)
         {
-            lo[i] = hi[i] = cp[0][i];
-            for (int k = 1; k < n_cp; ++k)
-            {
-                lo[i] = fmin(lo[i], cp[k][i]);
-                hi[i] = fmax(hi[i], cp[k][i]);
-            }
+            q[0 + i] = x00[i];                              /* c00 */
+            q[3 + i] = x10[i] - x00[i] - c1[i];             /* c10 */
+            q[6 + i] = x11[i] - x10[i] + c1[i] - c3[i];     /* c01 */
+            q[9 + i] = c3[i] - c1[i] - c2[i];               /* c11 */
+            q[12 + i] = c1[i];                              /* c20 */
+            q[15 + i] = c2[i];                              /* c02 */
         }
+    }
+}
+
+/* The flat triangle's unit normal (flipped with flip_normals), the normal
+ * of last resort of a collapsed patch, and the patch size: its longest
+ * side. */
+static void flat_normal_and_size(ng_surface *s, size_t t)
+{
+    const ng_index *v = s->tris + 3*t;
+    const double *x00 = s->points + 3*v[0];
+    const double *x10 = s->points + 3*v[1];
+    const double *x11 = s->points + 3*v[2];
+    double ab[3], ac[3], bc[3], *n = s->flat_normal + 3*t;
+    ng_sub(x10, x00, ab);
+    ng_sub(x11, x00, ac);
+    ng_sub(x11, x10, bc);
+    ng_cross(ab, ac, n);
+    ng_normalise(n);
+    if (s->config.flip_normals)
+    {
+        ng_scale(n, -1);
+    }
+    s->size[t] = sqrt(fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc))));
+}
+
+/* The box of patch t: that of its control net, which holds the patch
+ * (the convex hull property of the Bezier form). */
+static void net_box(ng_surface *s, size_t t)
+{
+    double *lo = s->boxes + 6*t, *hi = lo + 3, cp[10][3];
+    int n_cp = ng_patch_net(s, (ng_index)t, cp);
+    for (int i = 0; i < 3; ++i)
+    {
+        lo[i] = hi[i] = cp[0][i];
+        for (int k = 1; k < n_cp; ++k)
+        {
+            lo[i] = fmin(lo[i], cp[k][i]);
+            hi[i] = fmax(hi[i], cp[k][i]);
+        }
+    }
+}
+
+void ng_build_patches(ng_surface *s)
+{
+    build_edge_curves(s);
+    for (size_t t = 0; t < s->n_tris; ++t)
+    {
+        patch_coefficients(s, t);
+        flat_normal_and_size(s, t);
+        net_box(s, t);
     }
 }
 
