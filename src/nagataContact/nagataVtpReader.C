@@ -148,220 +148,431 @@ std::size_t base64Skip(const char* s, std::size_t avail, std::size_t nBytes)
 }
 
 
+// The file's text and the settings of its VTKFile element, and the
+// decoding of its DataArrays
 struct reader
 {
     const Foam::fileName& file;
     const Foam::dictionary& dict;
     std::string text;
     std::size_t headerBytes = 4;
+    bool zlib = false;
+    std::size_t appended = std::string::npos;   // first byte after '_'
+    bool appendedBase64 = false;
 
     reader(const Foam::fileName& f, const Foam::dictionary& d, std::string t)
     :
         file(f), dict(d), text(std::move(t))
     {}
-    bool zlib = false;
-    std::size_t appended = std::string::npos;   // first byte after '_'
-    bool appendedBase64 = false;
 
-    std::uint64_t headerInt(const std::string& bytes, std::size_t i) const
+    // What a binary array's header says: its own length in bytes, the data's
+    // length and, compressed, the blocks' sizes
+    struct arrayHeader
     {
-        if (bytes.size() < (i + 1)*headerBytes)
-        {
-            fail(dict, file, "a binary array is shorter than its header");
-        }
-        if (headerBytes == 4)
-        {
-            std::uint32_t v;
-            std::memcpy(&v, bytes.data() + 4*i, 4);
-            return v;
-        }
-        std::uint64_t v;
-        std::memcpy(&v, bytes.data() + 8*i, 8);
-        return v;
-    }
-
-    // The raw bytes of a binary array from its encoded form at s (avail
-    // characters or bytes), base64 or raw.  VTK encodes the header and the
-    // data as two base64 streams (the header's padded with '='), OpenFOAM
-    // as one: told apart by that padding.
-    std::string decode(const char* s, std::size_t avail, bool base64) const
-    {
-        // the bytes [from, from + n) of the stream that starts at s
-        const auto bytesAt = [&](std::size_t from, std::size_t n) -> std::string
-        {
-            if (!base64)
-            {
-                if (from + n > avail) fail(dict, file, "a binary array is truncated");
-                return std::string(s + from, n);
-            }
-            const std::size_t used = base64Skip(s, avail, from + n);
-            std::string all = base64Decode(s, used);
-            if (all.size() < from + n) fail(dict, file, "a binary array is truncated");
-            return all.substr(from, n);
-        };
-        // the header's bytes H known: where the data's own stream starts
-        std::size_t dataChars = 0;
-        const auto split = [&](std::size_t H) -> bool
-        {
-            if (!base64 || H % 3 == 0) return false;
-            const std::size_t end = base64Skip(s, avail, H);
-            if (end == 0 || s[end - 1] != '=') return false;
-            dataChars = end;
-            return true;
-        };
-        std::size_t H = headerBytes;
+        std::size_t H = 0;
         std::vector<std::size_t> sizes;
         std::size_t blockSize = 0, lastSize = 0, D = 0;
-        if (!zlib)
-        {
-            D = std::size_t(headerInt(bytesAt(0, headerBytes), 0));
-        }
-        else
-        {
-            const std::string first = bytesAt(0, 3*headerBytes);
-            const std::size_t nBlocks = std::size_t(headerInt(first, 0));
-            blockSize = std::size_t(headerInt(first, 1));
-            lastSize = std::size_t(headerInt(first, 2));
-            H = (3 + nBlocks)*headerBytes;
-            const std::string head = bytesAt(0, H);
-            for (std::size_t b = 0; b < nBlocks; ++b)
-            {
-                sizes.push_back(std::size_t(headerInt(head, 3 + b)));
-                D += sizes.back();
-            }
-        }
-        std::string data;
-        if (split(H))
-        {
-            const std::string all = base64Decode(s + dataChars, base64Skip(s + dataChars, avail - dataChars, D));
-            if (all.size() < D) fail(dict, file, "a binary array is truncated");
-            data = all.substr(0, D);
-        }
-        else
-        {
-            data = bytesAt(H, D);
-        }
-        if (!zlib)
-        {
-            return data;
-        }
-        std::string out;
-        std::size_t at = 0;
-        for (std::size_t b = 0; b < sizes.size(); ++b)
-        {
-            uLongf size = uLongf(b + 1 == sizes.size() && lastSize ? lastSize : blockSize);
-            std::string block(size, '\0');
-            if
-            (
-                uncompress
-                (
-                    reinterpret_cast<Bytef*>(&block[0]), &size,
-                    reinterpret_cast<const Bytef*>(data.data() + at), uLong(sizes[b])
-                ) != Z_OK
-            )
-            {
-                fail(dict, file, "a zlib-compressed array does not inflate");
-            }
-            block.resize(size);
-            out += block;
-            at += sizes[b];
-        }
-        return out;
-    }
+    };
 
-    // The values of a DataArray as doubles
-    std::vector<double> values(const tag& array) const
-    {
-        if (array.contentBegin == std::string::npos)
-        {
-            fail(dict, file, "a DataArray is missing or cut short");
-        }
-        const std::string type = array.get("type");
-        const std::string format = array.get("format", "ascii");
-        std::vector<double> out;
-        const std::size_t close = text.find("</DataArray>", array.contentBegin);
-        if (format != "appended" && close == std::string::npos)
-        {
-            fail(dict, file, "a DataArray is not closed (a truncated file)");
-        }
-        if (format == "ascii")
-        {
-            const std::size_t end = close;
-            std::istringstream is(text.substr(array.contentBegin, end - array.contentBegin));
-            double x;
-            while (is >> x) out.push_back(x);
-            return out;
-        }
-        std::string bytes;
-        if (format == "binary")
-        {
-            bytes = decode(text.data() + array.contentBegin, close - array.contentBegin, true);
-        }
-        else if (format == "appended")
-        {
-            if (appended == std::string::npos)
-            {
-                fail(dict, file, "an appended array but no AppendedData");
-            }
-            const std::size_t offset = std::strtoull(array.get("offset", "0").c_str(), nullptr, 10);
-            if (appended + offset > text.size())
-            {
-                fail(dict, file, "an appended array's offset is beyond the file");
-            }
-            bytes = decode
-            (
-                text.data() + appended + offset, text.size() - appended - offset,
-                appendedBase64
-            );
-        }
-        else
-        {
-            fail(dict, file, "DataArray format '" + format + "' is not known");
-        }
-        if (type == "Float32") convert<float>(bytes, out);
-        else if (type == "Float64") convert<double>(bytes, out);
-        else if (type == "Int8") convert<std::int8_t>(bytes, out);
-        else if (type == "UInt8") convert<std::uint8_t>(bytes, out);
-        else if (type == "Int16") convert<std::int16_t>(bytes, out);
-        else if (type == "UInt16") convert<std::uint16_t>(bytes, out);
-        else if (type == "Int32") convert<std::int32_t>(bytes, out);
-        else if (type == "UInt32") convert<std::uint32_t>(bytes, out);
-        else if (type == "Int64") convert<std::int64_t>(bytes, out);
-        else if (type == "UInt64") convert<std::uint64_t>(bytes, out);
-        else fail(dict, file, "DataArray type '" + type + "' is not known");
-        return out;
-    }
-
+    std::uint64_t headerInt(const std::string& bytes, std::size_t i) const;
+    std::string bytesAt
+    (
+        const char* s, std::size_t avail, bool base64, std::size_t from, std::size_t n
+    ) const;
+    std::size_t dataStream
+    (
+        const char* s, std::size_t avail, bool base64, std::size_t H
+    ) const;
+    arrayHeader header(const char* s, std::size_t avail, bool base64) const;
+    std::string inflate(const std::string& data, const arrayHeader& h) const;
+    std::string decode(const char* s, std::size_t avail, bool base64) const;
+    std::string encoded
+    (
+        const tag& array, const std::string& format, std::size_t close
+    ) const;
     template<class T>
-    static void convert(const std::string& bytes, std::vector<double>& out)
-    {
-        const std::size_t n = bytes.size()/sizeof(T);
-        out.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            T v;
-            std::memcpy(&v, bytes.data() + i*sizeof(T), sizeof(T));
-            out[i] = double(v);
-        }
-    }
-
-    // The DataArray named name inside the section starting at begin (up to
-    // its closing tag), or the first one when name is empty
-    tag array(std::size_t begin, const std::string& section, const std::string& name) const
-    {
-        const std::size_t end = text.find("</" + section + ">", begin);
-        for (tag t = findTag(text, "DataArray", begin);
-             t.contentBegin != std::string::npos && t.contentBegin < end;
-             t = findTag(text, "DataArray", t.contentBegin))
-        {
-            if (name.empty() || t.get("Name") == name)
-            {
-                return t;
-            }
-        }
-        return tag();
-    }
+    static void convert(const std::string& bytes, std::vector<double>& out);
+    void convertType
+    (
+        const std::string& type, const std::string& bytes, std::vector<double>& out
+    ) const;
+    std::vector<double> values(const tag& array) const;
+    tag array(std::size_t begin, const std::string& section, const std::string& name) const;
 };
+
+
+// Integer i of a binary array's header (headerBytes each)
+std::uint64_t reader::headerInt(const std::string& bytes, std::size_t i) const
+{
+    if (bytes.size() < (i + 1)*headerBytes)
+    {
+        fail(dict, file, "a binary array is shorter than its header");
+    }
+    if (headerBytes == 4)
+    {
+        std::uint32_t v;
+        std::memcpy(&v, bytes.data() + 4*i, 4);
+        return v;
+    }
+    std::uint64_t v;
+    std::memcpy(&v, bytes.data() + 8*i, 8);
+    return v;
+}
+
+
+// The bytes [from, from + n) of the stream that starts at s (avail
+// characters or bytes, base64 or raw)
+std::string reader::bytesAt
+(
+    const char* s, std::size_t avail, bool base64, std::size_t from, std::size_t n
+) const
+{
+    if (!base64)
+    {
+        if (from + n > avail) fail(dict, file, "a binary array is truncated");
+        return std::string(s + from, n);
+    }
+    const std::size_t used = base64Skip(s, avail, from + n);
+    std::string all = base64Decode(s, used);
+    if (all.size() < from + n) fail(dict, file, "a binary array is truncated");
+    return all.substr(from, n);
+}
+
+
+// VTK encodes the header and the data as two base64 streams (the header's
+// padded with '='), OpenFOAM as one: told apart by that padding.  With the
+// header's length H known, where the data's own stream starts, or 0 when
+// there is one stream
+std::size_t reader::dataStream
+(
+    const char* s, std::size_t avail, bool base64, std::size_t H
+) const
+{
+    if (!base64 || H % 3 == 0) return 0;
+    const std::size_t end = base64Skip(s, avail, H);
+    if (end == 0 || s[end - 1] != '=') return 0;
+    return end;
+}
+
+
+// The header of a binary array at s: one integer, the data's length, or,
+// compressed, the number of blocks, the block size, the last block's size
+// and each block's compressed size
+reader::arrayHeader reader::header
+(
+    const char* s, std::size_t avail, bool base64
+) const
+{
+    arrayHeader h;
+    h.H = headerBytes;
+    if (!zlib)
+    {
+        h.D = std::size_t(headerInt(bytesAt(s, avail, base64, 0, headerBytes), 0));
+        return h;
+    }
+    const std::string first = bytesAt(s, avail, base64, 0, 3*headerBytes);
+    const std::size_t nBlocks = std::size_t(headerInt(first, 0));
+    h.blockSize = std::size_t(headerInt(first, 1));
+    h.lastSize = std::size_t(headerInt(first, 2));
+    h.H = (3 + nBlocks)*headerBytes;
+    const std::string head = bytesAt(s, avail, base64, 0, h.H);
+    for (std::size_t b = 0; b < nBlocks; ++b)
+    {
+        h.sizes.push_back(std::size_t(headerInt(head, 3 + b)));
+        h.D += h.sizes.back();
+    }
+    return h;
+}
+
+
+// The compressed data's blocks inflated one by one (each blockSize bytes,
+// the last lastSize when not 0) and joined
+std::string reader::inflate(const std::string& data, const arrayHeader& h) const
+{
+    const std::vector<std::size_t>& sizes = h.sizes;
+    std::string out;
+    std::size_t at = 0;
+    for (std::size_t b = 0; b < sizes.size(); ++b)
+    {
+        uLongf size = uLongf(b + 1 == sizes.size() && h.lastSize ? h.lastSize : h.blockSize);
+        std::string block(size, '\0');
+        if
+        (
+            uncompress
+            (
+                reinterpret_cast<Bytef*>(&block[0]), &size,
+                reinterpret_cast<const Bytef*>(data.data() + at), uLong(sizes[b])
+            ) != Z_OK
+        )
+        {
+            fail(dict, file, "a zlib-compressed array does not inflate");
+        }
+        block.resize(size);
+        out += block;
+        at += sizes[b];
+    }
+    return out;
+}
+
+
+// The raw bytes of a binary array from its encoded form at s (avail
+// characters or bytes), base64 or raw: the header, then the data from the
+// data's own base64 stream or after the header in the same one, inflated
+// when compressed
+std::string reader::decode(const char* s, std::size_t avail, bool base64) const
+{
+    const arrayHeader h = header(s, avail, base64);
+    const std::size_t dataChars = dataStream(s, avail, base64, h.H);
+    std::string data;
+    if (dataChars)
+    {
+        const std::string all = base64Decode(s + dataChars, base64Skip(s + dataChars, avail - dataChars, h.D));
+        if (all.size() < h.D) fail(dict, file, "a binary array is truncated");
+        data = all.substr(0, h.D);
+    }
+    else
+    {
+        data = bytesAt(s, avail, base64, h.H, h.D);
+    }
+    if (!zlib)
+    {
+        return data;
+    }
+    return inflate(data, h);
+}
+
+
+// The raw bytes of a binary or appended DataArray (close: where its
+// inline content ends)
+std::string reader::encoded
+(
+    const tag& array, const std::string& format, std::size_t close
+) const
+{
+    if (format == "binary")
+    {
+        return decode(text.data() + array.contentBegin, close - array.contentBegin, true);
+    }
+    else if (format == "appended")
+    {
+        if (appended == std::string::npos)
+        {
+            fail(dict, file, "an appended array but no AppendedData");
+        }
+        const std::size_t offset = std::strtoull(array.get("offset", "0").c_str(), nullptr, 10);
+        if (appended + offset > text.size())
+        {
+            fail(dict, file, "an appended array's offset is beyond the file");
+        }
+        return decode
+        (
+            text.data() + appended + offset, text.size() - appended - offset,
+            appendedBase64
+        );
+    }
+    fail(dict, file, "DataArray format '" + format + "' is not known");
+}
+
+
+// bytes as values of type T, converted to doubles
+template<class T>
+void reader::convert(const std::string& bytes, std::vector<double>& out)
+{
+    const std::size_t n = bytes.size()/sizeof(T);
+    out.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        T v;
+        std::memcpy(&v, bytes.data() + i*sizeof(T), sizeof(T));
+        out[i] = double(v);
+    }
+}
+
+
+// bytes as values of the DataArray type named type, converted to doubles
+void reader::convertType
+(
+    const std::string& type, const std::string& bytes, std::vector<double>& out
+) const
+{
+    if (type == "Float32") convert<float>(bytes, out);
+    else if (type == "Float64") convert<double>(bytes, out);
+    else if (type == "Int8") convert<std::int8_t>(bytes, out);
+    else if (type == "UInt8") convert<std::uint8_t>(bytes, out);
+    else if (type == "Int16") convert<std::int16_t>(bytes, out);
+    else if (type == "UInt16") convert<std::uint16_t>(bytes, out);
+    else if (type == "Int32") convert<std::int32_t>(bytes, out);
+    else if (type == "UInt32") convert<std::uint32_t>(bytes, out);
+    else if (type == "Int64") convert<std::int64_t>(bytes, out);
+    else if (type == "UInt64") convert<std::uint64_t>(bytes, out);
+    else fail(dict, file, "DataArray type '" + type + "' is not known");
+}
+
+
+// The values of a DataArray as doubles
+std::vector<double> reader::values(const tag& array) const
+{
+    if (array.contentBegin == std::string::npos)
+    {
+        fail(dict, file, "a DataArray is missing or cut short");
+    }
+    const std::string type = array.get("type");
+    const std::string format = array.get("format", "ascii");
+    std::vector<double> out;
+    const std::size_t close = text.find("</DataArray>", array.contentBegin);
+    if (format != "appended" && close == std::string::npos)
+    {
+        fail(dict, file, "a DataArray is not closed (a truncated file)");
+    }
+    if (format == "ascii")
+    {
+        const std::size_t end = close;
+        std::istringstream is(text.substr(array.contentBegin, end - array.contentBegin));
+        double x;
+        while (is >> x) out.push_back(x);
+        return out;
+    }
+    const std::string bytes = encoded(array, format, close);
+    convertType(type, bytes, out);
+    return out;
+}
+
+
+// The DataArray named name inside the section starting at begin (up to
+// its closing tag), or the first one when name is empty
+tag reader::array
+(
+    std::size_t begin, const std::string& section, const std::string& name
+) const
+{
+    const std::size_t end = text.find("</" + section + ">", begin);
+    for (tag t = findTag(text, "DataArray", begin);
+         t.contentBegin != std::string::npos && t.contentBegin < end;
+         t = findTag(text, "DataArray", t.contentBegin))
+    {
+        if (name.empty() || t.get("Name") == name)
+        {
+            return t;
+        }
+    }
+    return tag();
+}
+
+
+// The VTKFile element: a PolyData, little-endian; its header type and
+// compressor, and where the appended data start (after the '_') and how
+// they are encoded
+tag readRoot(reader& r)
+{
+    const tag root = findTag(r.text, "VTKFile", 0);
+    if (root.contentBegin == std::string::npos || root.get("type") != "PolyData")
+    {
+        fail(r.dict, r.file, "not a VTK XML PolyData file (no <VTKFile type=\"PolyData\">)");
+    }
+    if (root.get("byte_order", "LittleEndian") != "LittleEndian")
+    {
+        fail(r.dict, r.file, "big-endian data is not read");
+    }
+    r.headerBytes = root.get("header_type", "UInt32") == "UInt64" ? 8 : 4;
+    const std::string compressor = root.get("compressor");
+    r.zlib = compressor == "vtkZLibDataCompressor";
+    if (!compressor.empty() && !r.zlib)
+    {
+        fail(r.dict, r.file, "compressor " + compressor + " is not read (only vtkZLibDataCompressor)");
+    }
+    const tag appended = findTag(r.text, "AppendedData", 0);
+    if (appended.contentBegin != std::string::npos)
+    {
+        r.appended = r.text.find('_', appended.contentBegin);
+        r.appended += r.appended == std::string::npos ? 0 : 1;
+        r.appendedBase64 = appended.get("encoding", "raw") == "base64";
+    }
+    return root;
+}
+
+
+// The Piece's NumberOfPoints, within what a label can index three times
+Foam::label numberOfPoints(const reader& r, const tag& piece)
+{
+    const long nPointsRead = std::atol(piece.get("NumberOfPoints", "0").c_str());
+    if (nPointsRead < 0 || nPointsRead > long(Foam::labelMax/3))
+    {
+        fail(r.dict, r.file, "NumberOfPoints " + std::to_string(nPointsRead) + " is out of range");
+    }
+    return Foam::label(nPointsRead);
+}
+
+
+// The polygons (connectivity conn, ends offs) split into triangles as fans
+// from their first point, every index checked against nPoints, into
+// triangles
+void fanTriangles
+(
+    const reader& r,
+    const std::vector<double>& conn,
+    const std::vector<double>& offs,
+    const Foam::label nPoints,
+    Foam::List<Foam::labelledTri>& triangles
+)
+{
+    using namespace Foam;
+    DynamicList<labelledTri> tris;
+    std::size_t first = 0;
+    for (const double o : offs)
+    {
+        const std::size_t last = std::size_t(o);
+        if (last > conn.size() || last < first)
+        {
+            fail(r.dict, r.file, "a polygon offset is out of range");
+        }
+        for (std::size_t k = first + 2; k < last; ++k)
+        {
+            const label a = label(conn[first]), b = label(conn[k - 1]), c = label(conn[k]);
+            if (a < 0 || b < 0 || c < 0 || a >= nPoints || b >= nPoints || c >= nPoints)
+            {
+                fail(r.dict, r.file, "a polygon names a point beyond the " + std::to_string(nPoints));
+            }
+            tris.append(labelledTri(a, b, c, 0));
+        }
+        first = last;
+    }
+    triangles.transfer(tris);
+}
+
+
+// The point normals, when the Piece's PointData holds a 3-component array
+// of the name its Normals attribute gives (default Normals); else none
+void readNormals
+(
+    const reader& r,
+    const tag& piece,
+    const Foam::label nPoints,
+    Foam::vectorField& normals
+)
+{
+    using namespace Foam;
+    const tag pointData = findTag(r.text, "PointData", piece.contentBegin);
+    if (pointData.contentBegin == std::string::npos)
+    {
+        return;
+    }
+    const std::string name = pointData.get("Normals", "Normals");
+    const tag normalsArray = r.array(pointData.contentBegin, "PointData", name);
+    if (normalsArray.contentBegin != std::string::npos && normalsArray.get("NumberOfComponents") == "3")
+    {
+        const std::vector<double> n = r.values(normalsArray);
+        if (long(n.size()) != 3*nPoints)
+        {
+            fail(r.dict, r.file, "its Normals hold " + std::to_string(n.size())
+                 + " values for " + std::to_string(nPoints) + " points");
+        }
+        normals.setSize(nPoints);
+        for (label i = 0; i < nPoints; ++i)
+        {
+            normals[i] = vector(n[3*i], n[3*i + 1], n[3*i + 2]);
+        }
+    }
+}
 
 } // End anonymous namespace
 
@@ -419,29 +630,7 @@ static Foam::nagataVtpReader::surface readVtp
             (std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>()
         )
     );
-    const tag root = findTag(r.text, "VTKFile", 0);
-    if (root.contentBegin == std::string::npos || root.get("type") != "PolyData")
-    {
-        fail(dict, file, "not a VTK XML PolyData file (no <VTKFile type=\"PolyData\">)");
-    }
-    if (root.get("byte_order", "LittleEndian") != "LittleEndian")
-    {
-        fail(dict, file, "big-endian data is not read");
-    }
-    r.headerBytes = root.get("header_type", "UInt32") == "UInt64" ? 8 : 4;
-    const std::string compressor = root.get("compressor");
-    r.zlib = compressor == "vtkZLibDataCompressor";
-    if (!compressor.empty() && !r.zlib)
-    {
-        fail(dict, file, "compressor " + compressor + " is not read (only vtkZLibDataCompressor)");
-    }
-    const tag appended = findTag(r.text, "AppendedData", 0);
-    if (appended.contentBegin != std::string::npos)
-    {
-        r.appended = r.text.find('_', appended.contentBegin);
-        r.appended += r.appended == std::string::npos ? 0 : 1;
-        r.appendedBase64 = appended.get("encoding", "raw") == "base64";
-    }
+    const tag root = readRoot(r);
     const tag piece = findTag(r.text, "Piece", root.contentBegin);
     const tag points = findTag(r.text, "Points", piece.contentBegin);
     const tag polys = findTag(r.text, "Polys", piece.contentBegin);
@@ -449,12 +638,7 @@ static Foam::nagataVtpReader::surface readVtp
     {
         fail(dict, file, "no <Piece> with <Points>");
     }
-    const long nPointsRead = std::atol(piece.get("NumberOfPoints", "0").c_str());
-    if (nPointsRead < 0 || nPointsRead > long(labelMax/3))
-    {
-        fail(dict, file, "NumberOfPoints " + std::to_string(nPointsRead) + " is out of range");
-    }
-    const label nPoints = label(nPointsRead);
+    const label nPoints = numberOfPoints(r, piece);
     const std::vector<double> x = r.values(r.array(points.contentBegin, "Points", ""));
     if (long(x.size()) != 3*nPoints)
     {
@@ -474,48 +658,8 @@ static Foam::nagataVtpReader::surface readVtp
     {
         s.points[i] = point(x[3*i], x[3*i + 1], x[3*i + 2]);
     }
-    DynamicList<labelledTri> tris;
-    std::size_t first = 0;
-    for (const double o : offs)
-    {
-        const std::size_t last = std::size_t(o);
-        if (last > conn.size() || last < first)
-        {
-            fail(dict, file, "a polygon offset is out of range");
-        }
-        for (std::size_t k = first + 2; k < last; ++k)
-        {
-            const label a = label(conn[first]), b = label(conn[k - 1]), c = label(conn[k]);
-            if (a < 0 || b < 0 || c < 0 || a >= nPoints || b >= nPoints || c >= nPoints)
-            {
-                fail(dict, file, "a polygon names a point beyond the " + std::to_string(nPoints));
-            }
-            tris.append(labelledTri(a, b, c, 0));
-        }
-        first = last;
-    }
-    s.triangles.transfer(tris);
-
-    const tag pointData = findTag(r.text, "PointData", piece.contentBegin);
-    if (pointData.contentBegin != std::string::npos)
-    {
-        const std::string name = pointData.get("Normals", "Normals");
-        const tag normals = r.array(pointData.contentBegin, "PointData", name);
-        if (normals.contentBegin != std::string::npos && normals.get("NumberOfComponents") == "3")
-        {
-            const std::vector<double> n = r.values(normals);
-            if (long(n.size()) != 3*nPoints)
-            {
-                fail(dict, file, "its Normals hold " + std::to_string(n.size())
-                     + " values for " + std::to_string(nPoints) + " points");
-            }
-            s.normals.setSize(nPoints);
-            for (label i = 0; i < nPoints; ++i)
-            {
-                s.normals[i] = vector(n[3*i], n[3*i + 1], n[3*i + 2]);
-            }
-        }
-    }
+    fanTriangles(r, conn, offs, nPoints, s.triangles);
+    readNormals(r, piece, nPoints, s.normals);
     return s;
 }
 
