@@ -186,7 +186,8 @@ static void reportErrorEstimate
 }
 
 
-int main(int argc, char *argv[])
+// The command line: the surface file and the options of the table above
+static void addOptions()
 {
     argList::addNote
     (
@@ -207,10 +208,13 @@ int main(int argc, char *argv[])
         "overlap", "m",
         "expected penetration: warn when the error estimate exceeds a tenth of it"
     );
-    argList args(argc, argv, false, false, false);
+}
 
-    const fileName file(args[1]);
-    // The options as the boundary condition's keywords, checked the same way
+
+// The options given as the boundary condition's keywords, in dictionary
+// syntax, so that they are checked the same way
+static string optionKeywords(const argList& args)
+{
     string text;
     for (const word key : {"surfaceModel", "pointNormals", "featureAngle"})
     {
@@ -219,25 +223,23 @@ int main(int argc, char *argv[])
             text += key + " " + args[key] + ";\n";
         }
     }
-    IStringStream is(text);
-    dictionary dict(is);
-    dict.add("surface", file);
-    dict.add("flipNormals", args.found("flipNormals"));
-    const ng_surface_config cfg = nagataRigidSurface::readConfig(dict);
-    const label n = args.getOrDefault<label>("refine", 4);
-    if (n < 1)
-    {
-        FatalErrorInFunction
-            << "option -refine: " << n << " must be at least 1" << exit(FatalError);
-    }
+    return text;
+}
 
-    const triSurface tri(nagataRigidSurface::readFile(file, dict));
-    ng_surface_info info;
-    ng_surface* surf = nagataRigidSurface::build(tri, file, cfg, dict, info);
 
-    // The refined surface, and its distance to the flat triangles at the
-    // same local coordinates
-    const triSurface refined(nagataRigidSurface::refined(surf, n));
+// What the build found, and the distance of the refined surface to the
+// flat triangles at the same local coordinates
+static void reportSurface
+(
+    const ng_surface* surf,
+    const triSurface& tri,
+    const triSurface& refined,
+    const fileName& file,
+    const ng_surface_config& cfg,
+    const ng_surface_info& info,
+    const label n
+)
+{
     scalar maxDist = 0, meanDist = 0;
     flatDistance(surf, tri, refined, n, maxDist, meanDist);
 
@@ -254,9 +256,18 @@ int main(int argc, char *argv[])
         << " distance: max " << maxDist << ", mean " << meanDist
         << " (" << maxDist/max(info.mean_edge_length, VSMALL)
         << " mean edges)" << nl;
+}
 
-    reportErrorEstimate(surf, tri, file, cfg, dict, info, n, args);
 
+// The refined surface as <output>.vtk and <output>.stl
+static void writeRefined
+(
+    const triSurface& refined,
+    const fileName& file,
+    const label n,
+    const argList& args
+)
+{
     const word output
     (
         args.getOrDefault<word>("output", file.nameLessExt() + "_smoothed")
@@ -266,6 +277,35 @@ int main(int argc, char *argv[])
     Info<< "wrote " << output << ".vtk and " << output << ".stl ("
         << refined.size() << " triangles, " << n << "x" << n
         << " per triangle)" << endl;
+}
+
+
+int main(int argc, char *argv[])
+{
+    addOptions();
+    argList args(argc, argv, false, false, false);
+
+    const fileName file(args[1]);
+    IStringStream is(optionKeywords(args));
+    dictionary dict(is);
+    dict.add("surface", file);
+    dict.add("flipNormals", args.found("flipNormals"));
+    const ng_surface_config cfg = nagataRigidSurface::readConfig(dict);
+    const label n = args.getOrDefault<label>("refine", 4);
+    if (n < 1)
+    {
+        FatalErrorInFunction
+            << "option -refine: " << n << " must be at least 1" << exit(FatalError);
+    }
+
+    const triSurface tri(nagataRigidSurface::readFile(file, dict));
+    ng_surface_info info;
+    ng_surface* surf = nagataRigidSurface::build(tri, file, cfg, dict, info);
+
+    const triSurface refined(nagataRigidSurface::refined(surf, n));
+    reportSurface(surf, tri, refined, file, cfg, info, n);
+    reportErrorEstimate(surf, tri, file, cfg, dict, info, n, args);
+    writeRefined(refined, file, n, args);
 
     ng_surface_destroy(surf);
     return 0;
