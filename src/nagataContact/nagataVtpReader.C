@@ -285,6 +285,10 @@ reader::arrayHeader reader::header
 }
 
 
+// deflate's largest ratio of inflated to compressed size (about 1032:1)
+static const std::size_t maxInflation = 1032;
+
+
 // The compressed data's blocks inflated one by one (each blockSize bytes,
 // the last lastSize when not 0) and joined
 std::string reader::inflate(const std::string& data, const arrayHeader& h) const
@@ -295,6 +299,12 @@ std::string reader::inflate(const std::string& data, const arrayHeader& h) const
     for (std::size_t b = 0; b < sizes.size(); ++b)
     {
         uLongf size = uLongf(b + 1 == sizes.size() && h.lastSize ? h.lastSize : h.blockSize);
+        if (size > maxInflation*sizes[b] + 1024)
+        {
+            // a corrupt header: allocated, the block would exhaust the
+            // memory, and OpenFOAM's new handler aborts before bad_alloc
+            fail(dict, file, "a zlib-compressed array's block size is beyond what its data can inflate to (a corrupt header)");
+        }
         std::string block(size, '\0');
         if
         (

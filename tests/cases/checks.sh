@@ -824,7 +824,20 @@ check_vtp_surfaces()
         done
     done
     echo "e.g. raw-UInt64-1.vtp cut at 2000 bytes: $(grep -A1 -m1 FATAL log.cut.raw-UInt64-1.2000 | tail -n 1 | cut -c1-120)"
-    [ "$ok" = 0 ] && echo "$n encodings give the STL's force $ref exactly, also with pointNormals file; 12 files cut short stop naming the file"
+    # a corrupt block size (2^54 bytes) in the Points array's header: an
+    # error naming the file, not an allocation that aborts the solver
+    local tagAt us pointsAt
+    cp raw-UInt64-1.vtp corrupt.vtp
+    tagAt=$(grep -abo -m1 "<AppendedData" corrupt.vtp | cut -d: -f1)
+    us=$(tail -c +$((tagAt + 1)) corrupt.vtp | grep -abo -m1 _ | cut -d: -f1)
+    pointsAt=$(grep -ao -m1 "Name='Points'[^>]*offset='[0-9]*'" corrupt.vtp | sed "s/.*offset='//; s/'//")
+    # the header: UInt64 number of blocks, then the block size, byte 6 of it
+    printf '\x40' | dd of=corrupt.vtp bs=1 seek=$((tagAt + us + 1 + pointsAt + 8 + 6)) conv=notrunc 2> /dev/null
+    cp corrupt.vtp constant/triSurface/rigidTube.vtp
+    rm -rf 1 postProcessing
+    solidDisplacementFoam > log.corrupt 2>&1
+    expect_fatal log.corrupt $? "a block size of 2^54 bytes" "rigidTube.vtp" "corrupt header" || ok=1
+    [ "$ok" = 0 ] && echo "$n encodings give the STL's force $ref exactly, also with pointNormals file; 12 files cut short and a corrupt block size stop naming the file"
     return $ok
 }
 

@@ -23,7 +23,7 @@ done
 "$top/Allwmake" > /dev/null || exit 1
 . "$top/Make/bashrc" || exit 1
 . "$top/Make/setup"
-nagata_need_packages libcgal-dev libeigen3-dev
+nagata_need_packages libcgal-dev libeigen3-dev 1>&2   # progress to stderr: stdout is the table
 mkdir -p "$dir" && cd "$dir" || exit 1
 g++ -std=c++17 -O2 -I/usr/include/eigen3 -I"$top/src/nagata/include" \
     -I"$top/src/nagataShapes/include" "$here/jetNormals.cpp" -o jetNormals \
