@@ -1,0 +1,48 @@
+#include "readMechanicalProperties.H"
+#include "readThermalProperties.H"
+
+Info<< "Reading field D\n" << endl;
+volVectorField D
+(
+    IOobject
+    (
+        "D",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Calculating the stress ("
+    << (model == elasticStress::modelType::linearElastic ? "sigmaD" : "PD")
+    << ")\n" << endl;
+elasticStress stress(model, D, mu, lambda);
+
+// The explicit part of the D equation's divergence, started as
+// solidDisplacementFoam starts it
+Info<< "Calculating explicit part of div(sigma) divSigmaExp\n" << endl;
+volVectorField divSigmaExp
+(
+    IOobject
+    (
+        "divSigmaExp",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    stress.divExplicit(fvc::grad(D), K, false)
+);
+
+if (compactNormalStress)
+{
+    divSigmaExp -= fvc::laplacian(K, D, "laplacian(DD,D)");
+}
+else
+{
+    divSigmaExp -= fvc::div(K*fvc::grad(D), "div(sigmaD)");
+}
+
+mesh.setFluxRequired(D.name());

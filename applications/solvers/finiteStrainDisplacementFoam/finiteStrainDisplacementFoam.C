@@ -1,0 +1,158 @@
+/*---------------------------------------------------------------------------*\
+  nagataContact: finite-volume contact with Nagata-smoothed rigid surfaces
+-------------------------------------------------------------------------------
+Application
+    finiteStrainDisplacementFoam
+
+Group
+    grpStressAnalysisSolvers
+
+Description
+    Segregated, quasi-static, total-Lagrangian finite-volume solver of the
+    displacement D of an elastic solid, in the style of v1912's
+    solidDisplacementFoam: the same case (0/D, constant/mechanicalProperties,
+    fvSolution's stressAnalysis), pseudo-time steps as load increments, and
+    a choice of material:
+    - linearElastic (default): small strain, solidDisplacementFoam's
+      equations and answers;
+    - neoHookean: compressible Neo-Hookean at finite strain,
+      P = mu (F - F^-T) + lambda ln(J) F^-T (elasticStress.H).
+
+    Each outer iteration solves (all stresses per density)
+        d2dt2(D) = laplacian(K, D) + divSigmaExp,   K = 2 mu + lambda,
+    with the explicit part
+        compactNormalStress yes:  divSigmaExp = div(S - K grad(D))
+        compactNormalStress no:   divSigmaExp = div(S) - laplacian(K, D)
+    evaluated with the previous iterate, where S is the stress in
+    divergence form: sigmaD (linearElastic), or PD, the first
+    Piola-Kirchhoff stress (neoHookean, on the undeformed mesh).  At the
+    fixed point the implicit and explicit laplacians cancel and
+    div(S) = 0 (Jasak and Weller 2000, Int J Numer Meth Eng 48:267;
+    Cardiff et al.'s total-Lagrangian solids4foam solver for the finite
+    strain form).  With d2dt2Schemes steadyState, as in the tutorials, the
+    solver is quasi-static.
+
+    Writes D, sigma (Cauchy stress, real units: rho times the per-density
+    stress) and sigmaEq.  Registered for boundary conditions:
+    linearElastic "sigmaD" (volSymmTensorField, as solidDisplacementFoam),
+    neoHookean "PD" (volTensorField, n & PD is the traction per undeformed
+    area) and no "sigmaD".  The tractionDisplacement condition is compiled
+    in (tractionDisplacement/).
+
+Usage
+    constant/mechanicalProperties:
+    \table
+        Property    | Description                                | Required | Default
+        rho         | { type uniform; value v; } or { type field; } (0/rho) | yes |
+        E           | Young's modulus, as rho [Pa]               | yes      |
+        nu          | Poisson's ratio, as rho                    | yes      |
+        planeStress | plane stress (2D); linearElastic only      | yes      |
+        model       | linearElastic or neoHookean                | no       | linearElastic
+    \endtable
+
+    system/fvSolution:
+    \table
+        Property                   | Description                     | Required | Default
+        stressAnalysis.compactNormalStress | explicit part, see above | yes     |
+        stressAnalysis.nCorrectors | outer iterations per step, at most | no    | 1
+        stressAnalysis.D           | stop when D's initial residual is below | yes |
+    \endtable
+
+    constant/thermalProperties is optional; thermalStress yes is an error.
+    fvSchemes as solidDisplacementFoam's: grad(D), div(sigmaD),
+    laplacian(DD,D), d2dt2 (steadyState).
+
+    \verbatim
+    // constant/mechanicalProperties
+    rho         { type uniform; value 1000; }
+    E           { type uniform; value 1e6; }
+    nu          { type uniform; value 0.3; }
+    planeStress no;
+    model       neoHookean;
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "elasticStress.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Segregated quasi-static total-Lagrangian solver of linear elastic"
+        " or Neo-Hookean finite-strain deformation of a solid body"
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControls.H"
+    #include "createFields.H"
+
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+    Info<< "\nCalculating displacement field\n" << endl;
+
+    while (runTime.loop())
+    {
+        Info<< "Iteration: " << runTime.value() << nl << endl;
+
+        #include "readControls.H"
+
+        int iCorr = 0;
+        scalar initialResidual = 0;
+
+        do
+        {
+            {
+                fvVectorMatrix DEqn
+                (
+                    fvm::d2dt2(D)
+                 ==
+                    fvm::laplacian(K, D, "laplacian(DD,D)")
+                  + divSigmaExp
+                );
+
+                initialResidual = DEqn.solve().max().initialResidual();
+
+                if (!compactNormalStress)
+                {
+                    // -laplacian(K, D), as the matrix's own face fluxes
+                    divSigmaExp = fvc::div(DEqn.flux());
+                }
+            }
+
+            {
+                volTensorField gradD(fvc::grad(D));
+                stress.correct(gradD);
+
+                if (compactNormalStress)
+                {
+                    divSigmaExp = stress.divExplicit(gradD, K, true);
+                }
+                else
+                {
+                    divSigmaExp += stress.divExplicit(gradD, K, false);
+                }
+            }
+
+        } while (initialResidual > convergenceTolerance && ++iCorr < nCorr);
+
+        #include "calculateStress.H"
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
