@@ -512,14 +512,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     }
     warnLastIteration();
     const nagataSolverFields::formulation form = nagataSolverFields::check(*this);
-    const bool finiteStrain =
-        form == nagataSolverFields::formulation::finiteStrain;
-    const nagataStiffness s
-    (
-        finiteStrain
-      ? nagataSolverFields::stiffness(patch(), settings_, &deformedPatchPoints()())
-      : nagataSolverFields::stiffness(patch(), settings_)
-    );
+    const nagataStiffness s(nagataSolverFields::stiffness(patch(), settings_, form));
     const vectorField S(nagataSolverFields::explicitTraction(*this, s.twoMuLambda, form));
 
     const vectorField D0(*this);

@@ -26,7 +26,9 @@ Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
             << exit(FatalError);
     }
     const bool smallStrain = db.foundObject<volSymmTensorField>("sigmaD");
-    const bool finiteStrain = db.foundObject<volTensorField>("PD");
+    const bool finiteStrain =
+        db.foundObject<volTensorField>("PD")
+     && db.foundObject<volTensorField>("gradD");
     if
     (
         !db.foundObject<IOdictionary>("mechanicalProperties")
@@ -37,8 +39,8 @@ Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
         FatalErrorInFunction
             << "nagataContact on patch " << patchName << " of field "
             << field.internalField().name() << " needs mechanicalProperties,"
-            << " rho, E, nu and either sigmaD (small strain) or PD (finite"
-            << " strain), which this solver does not provide: use"
+            << " rho, E, nu and either sigmaD (small strain) or PD and gradD"
+            << " (finite strain), which this solver does not provide: use"
             << " solidDisplacementFoam or finiteStrainDisplacementFoam"
             << exit(FatalError);
     }
@@ -53,7 +55,7 @@ Foam::nagataStiffness Foam::nagataSolverFields::stiffness
 (
     const fvPatch& patch,
     const nagataContactSettings& settings,
-    const pointField* deformedPoints
+    const formulation form
 )
 {
     const dictionary& mechanicalProperties =
@@ -86,9 +88,9 @@ Foam::nagataStiffness Foam::nagataSolverFields::stiffness
     (
         min(k, settings.tangentialPenaltyScale*twoMuLambda/h)
     );
-    if (deformedPoints)
+    if (form == formulation::finiteStrain)
     {
-        const scalarField a(areaRatio(patch, *deformedPoints));
+        const scalarField a(areaRatio(patch));
         return nagataStiffness{rho, twoMuLambda, h, a*k, a*kt};
     }
     return nagataStiffness{rho, twoMuLambda, h, k, kt};
@@ -138,17 +140,17 @@ Foam::tmp<Foam::vectorField> Foam::nagataSolverFields::explicitTraction
 
 Foam::tmp<Foam::scalarField> Foam::nagataSolverFields::areaRatio
 (
-    const fvPatch& patch,
-    const pointField& deformedPoints
+    const fvPatch& patch
 )
 {
-    // both areas by the same rule, so that no deformation gives 1 exactly
-    const faceList& faces = patch.patch().localFaces();
-    const pointField& points = patch.patch().localPoints();
-    tmp<scalarField> tratio(new scalarField(faces.size()));
-    forAll(faces, i)
+    const fvPatchField<tensor>& gradD =
+        patch.lookupPatchField<volTensorField, tensor>("gradD");
+    const vectorField N(patch.nf());
+    tmp<scalarField> tratio(new scalarField(N.size()));
+    forAll(N, i)
     {
-        tratio.ref()[i] = faces[i].mag(deformedPoints)/faces[i].mag(points);
+        const tensor F(I + gradD[i].T());
+        tratio.ref()[i] = det(F)*mag(inv(F).T() & N[i]);
     }
     return tratio;
 }

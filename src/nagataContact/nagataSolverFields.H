@@ -18,9 +18,10 @@ Description
       strain, S = PD, the first Piola-Kirchhoff stress, so n.S is the
       traction per undeformed area.  The contact pressure p = k (-gap) acts
       on the deformed area da; by Nanson's formula n da = J F^-T N dA the
-      traction per undeformed area is p (da/dA) m.  The condition takes
-      da/dA from the deformed patch faces (the discrete Nanson ratio) and
-      scales the penalties k and kt by it: every traction of the contact
+      traction per undeformed area is p (da/dA) m, da/dA = J |F^-T N|, F
+      from the solver's registered gradD at the faces (F = I + gradD^T: its
+      tangential part the cell's, its normal part the face's snGrad).  The
+      penalties k and kt are scaled by da/dA: every traction of the contact
       law is then per undeformed area, as the D equation's.
 
 SourceFiles
@@ -49,13 +50,13 @@ namespace nagataSolverFields
     //- condition reads (field is the condition's field)
     formulation check(const fvPatchVectorField& field);
 
-    //- The material and penalty stiffnesses on the patch's faces; with
-    //- deformed points (finite strain), the penalties per undeformed area
+    //- The material and penalty stiffnesses on the patch's faces (finite
+    //- strain: the penalties per undeformed area)
     nagataStiffness stiffness
     (
         const fvPatch& patch,
         const nagataContactSettings& settings,
-        const pointField* deformedPoints = nullptr
+        const formulation form
     );
 
     //- The explicit part of the traction, per density, for field's snGrad
@@ -66,12 +67,9 @@ namespace nagataSolverFields
         const formulation form
     );
 
-    //- da/dA of the patch's faces: deformed over undeformed area
-    tmp<scalarField> areaRatio
-    (
-        const fvPatch& patch,
-        const pointField& deformedPoints
-    );
+    //- da/dA of the patch's faces, deformed over undeformed area, from
+    //- the registered gradD (finite strain)
+    tmp<scalarField> areaRatio(const fvPatch& patch);
 
 } // End namespace nagataSolverFields
 } // End namespace Foam

@@ -15,6 +15,21 @@ volVectorField D
     mesh
 );
 
+// grad(D) of the last iterate, registered: boundary conditions read the
+// faces' deformation gradient F = I + gradD^T from it
+volTensorField gradD
+(
+    IOobject
+    (
+        "gradD",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    fvc::grad(D)
+);
+
 Info<< "Calculating the stress ("
     << (model == elasticStress::modelType::linearElastic ? "sigmaD" : "PD")
     << ")\n" << endl;
@@ -33,7 +48,7 @@ volVectorField divSigmaExp
         IOobject::NO_READ,
         IOobject::NO_WRITE
     ),
-    stress.divExplicit(fvc::grad(D), K, false)
+    stress.divExplicit(gradD, K, false)
 );
 
 if (compactNormalStress)

@@ -36,7 +36,8 @@ Description
     stress) and sigmaEq.  Registered for boundary conditions:
     linearElastic "sigmaD" (volSymmTensorField, as solidDisplacementFoam),
     neoHookean "PD" (volTensorField, n & PD is the traction per undeformed
-    area) and no "sigmaD".  The tractionDisplacement condition is compiled
+    area) and no "sigmaD"; both "gradD", grad(D) of the last iterate (the
+    nagataContact condition takes the faces' deformation from it).  The tractionDisplacement condition is compiled
     in (tractionDisplacement/).
 
 Usage
@@ -129,7 +130,7 @@ int main(int argc, char *argv[])
             }
 
             {
-                volTensorField gradD(fvc::grad(D));
+                gradD = fvc::grad(D);
                 stress.correct(gradD);
 
                 if (compactNormalStress)

@@ -1,0 +1,49 @@
+#!/bin/bash
+# nagataContact case checks: the condition under finiteStrainDisplacementFoam
+# (total Lagrangian, Neo-Hookean).  Sourced by tests/Alltest; each function
+# runs in a fresh copy of its case and prints its summary last.
+
+# A Neo-Hookean block squeezed 20% between two rigid plates, frictionless
+# (tests/cases/compressedBlock): plane-strain uniaxial compression, whose
+# state is homogeneous.  From the stretches read off D (lambda_y across the
+# block, lambda_x along it): the free side's sigma_xx = 0, the plates' force
+# P_yy W0 t0 (P the first Piola-Kirchhoff stress of
+# P = mu (F - F^-T) + lambda ln J F^-T, W0 t0 the undeformed face area),
+# and the penetration P_yy/(k lambda_x): the penalty pressure acts on the
+# deformed area, lambda_x W0 t0 (Nanson); without that factor the
+# penetration would be 9.3% larger.  Then, with mu = 0.3, the lower plate
+# dragged 3 mm under the block held by its symmetry plane: sliding, Ft/Fn = mu.
+check_compressed_block()
+{
+    blockMesh > log.blockMesh 2>&1 || return 1
+    finiteStrainDisplacementFoam > log.frictionless 2>&1 || { tail -n 20 log.frictionless; return 1; }
+    local fn pen
+    fn=$(tail -n 1 postProcessing/contact/0/bottom.dat | awk '{ print $3 }')
+    pen=$(tail -n 1 postProcessing/contact/0/bottom.dat | awk '{ print $12 }')
+    awk -v fn="$fn" -v pen="$pen" '/^internalField/ { on = 1; next }
+        on && /^\(/ && NF == 3 { gsub(/[()]/, ""); dx[n + 0] = $1; dy[n + 0] = $2; n++ }
+        on && /^\)/ { exit }
+        END {
+            # cells i + 10 j, 10 x 10 of 0.5 mm: the centres of the first
+            # and last columns and rows are 4.5 mm apart
+            lx = 1 + (dx[9] - dx[0])/4.5e-3; ly = 1 + (dy[90] - dy[0])/4.5e-3
+            E = 2e8; nu = 0.3; mu = E/(2*(1 + nu)); la = E*nu/((1 + nu)*(1 - 2*nu))
+            J = lx*ly
+            sxx = (mu*(lx*lx - 1) + la*log(J))/J
+            Pyy = -(mu*(ly*ly - 1) + la*log(J))/ly
+            k = 10*(2*mu + la)/0.5e-3
+            F = Pyy*5e-3*1e-3; p = Pyy/(k*lx)
+            printf "20%% compression (lambda_y %.5f, lambda_x %.5f): sigma_xx/P_yy %.1e, Fn %.6f N against %.6f (%.1e), penetration %.6e m against P_yy/(k lambda_x) %.6e (%.1e); ", \
+                ly, lx, sxx/Pyy, fn, F, (fn - F)/F, pen, p, (pen - p)/p
+            bad = (sxx/Pyy > 1e-6 || sxx/Pyy < -1e-6) || ((fn - F)/F > 4e-7 || (fn - F)/F < -4e-7) \
+               || ((pen - p)/p > 3e-6 || (pen - p)/p < -3e-6) || ly > 0.81 || ly < 0.79
+            exit bad
+        }' 10/D || return 1
+    mkdir friction && cp -r 0 constant system friction/ && cd friction || return 1
+    foamDictionary -entry boundaryField.bottom.frictionCoeff -set 0.3 0/D > /dev/null
+    foamDictionary -entry endTime -set 16 system/controlDict > /dev/null
+    finiteStrainDisplacementFoam > log.friction 2>&1 || { tail -n 20 log.friction; return 1; }
+    awk '/^[0-9]/ && $1 >= 14 { r = sqrt($8^2 + $9^2 + $10^2)/sqrt($5^2 + $6^2 + $7^2); d = r - 0.3; if (d < 0) d = -d; if (d > worst) worst = d; last = r }
+        END { printf "dragged 1.5 to 3 mm with mu 0.3: Ft/Fn %.6f (within %.1e of mu)\n", last, worst; exit !(worst < 5e-8) }' \
+        postProcessing/contact/0/bottom.dat
+}
