@@ -30,9 +30,14 @@ Foam::elasticStress::modelType Foam::elasticStress::readModel
     );
     if (!modelTypeNames.found(name))
     {
+        string allowed;
+        for (const word& w : modelTypeNames.toc())
+        {
+            allowed += (allowed.empty() ? "" : " | ") + w;
+        }
         FatalIOErrorInFunction(mechanicalProperties)
             << "keyword model: unknown value '" << name
-            << "'; allowed values: " << flatOutput(modelTypeNames.sortedToc())
+            << "'; allowed values: " << allowed.c_str()
             << nl << exit(FatalIOError);
     }
     return modelTypeNames[name];
