@@ -11,14 +11,22 @@
 fs_mu=$(awk 'BEGIN { printf "%.17g", 1e6/(2*1.3) }')
 fs_lambda=$(awk 'BEGIN { printf "%.17g", 0.3e6/(1.3*0.4) }')
 
-# fs_nh_sigma F11 F12 F21 F22: the plane-strain Neo-Hookean Cauchy stress
-# (mu (b - I) + lambda ln(J) I)/J of the block, "xx xy xz yy yz zz" [Pa]
+# fs_nh_sigma F11 F12 F21 F22 (plane strain) or the 9 components of F: the
+# Neo-Hookean Cauchy stress (mu (b - I) + lambda ln(J) I)/J of the block,
+# "xx xy xz yy yz zz" [Pa]
 fs_nh_sigma()
 {
-    awk -v mu="$fs_mu" -v la="$fs_lambda" -v a="$1" -v b="$2" -v c="$3" -v d="$4" 'BEGIN {
-        J = a*d - b*c; l = la*log(J)
-        printf "%.17g %.17g 0 %.17g 0 %.17g\n", (mu*(a*a + b*b - 1) + l)/J, mu*(a*c + b*d)/J,
-            (mu*(c*c + d*d - 1) + l)/J, l/J }'
+    awk -v mu="$fs_mu" -v la="$fs_lambda" -v F="$*" 'BEGIN {
+        n = split(F, f, " ")
+        if (n == 4) { split(f[1] " " f[2] " 0 " f[3] " " f[4] " 0 0 0 1", f, " ") }
+        for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) A[i, j] = f[3*i + j + 1]
+        J = A[0,0]*(A[1,1]*A[2,2] - A[1,2]*A[2,1]) - A[0,1]*(A[1,0]*A[2,2] - A[1,2]*A[2,0]) \
+          + A[0,2]*(A[1,0]*A[2,1] - A[1,1]*A[2,0])
+        l = la*log(J)
+        for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) {
+            b = 0; for (k = 0; k < 3; k++) b += A[i, k]*A[j, k]
+            s[i, j] = (mu*(b - (i == j)) + (i == j)*l)/J }
+        printf "%.17g %.17g %.17g %.17g %.17g %.17g\n", s[0,0], s[0,1], s[0,2], s[1,1], s[1,2], s[2,2] }'
 }
 
 # fs_sigma_error time "xx xy xz yy yz zz": the largest difference of any
@@ -26,7 +34,7 @@ fs_nh_sigma()
 fs_sigma_error()
 {
     field_values "$1/sigma" | awk -v ref="$2" '
-        BEGIN { n = split(ref, r, " "); for (i = 1; i <= 6; i++) s += r[i]^2*(i == 2 || i == 3 || i == 5 ? 2 : 1); s = sqrt(s) }
+        BEGIN { split(ref, r, " "); for (i = 1; i <= 6; i++) s += r[i]^2*(i == 2 || i == 3 || i == 5 ? 2 : 1); s = sqrt(s) }
         { k = (NR - 1) % 6 + 1; d = $1 - r[k]; if (d < 0) d = -d; if (d > m) m = d; c++ }
         END { if (c == 0 || c % 6) print "nan"; else printf "%.3g\n", m/s }'
 }
@@ -51,9 +59,10 @@ fs_face_centres()
     fs_patch_values 0/C "$1"
 }
 
-# fs_boundary_data time "F11 F12 F21 F22" patch...: D = (F - I) X at the
-# patches' face centres, constant/boundaryData/<patch>/{points,<time>/D},
-# for timeVaryingMappedFixedValue (mapMethod nearest)
+# fs_boundary_data time "F" patch...: D = (F - I) X at the patches' face
+# centres, constant/boundaryData/<patch>/{points,<time>/D}, for
+# timeVaryingMappedFixedValue (mapMethod nearest); F is "F11 F12 F21 F22"
+# (2D, D_z = 0) or its 9 components row by row
 fs_boundary_data()
 {
     local t="$1" F="$2" p
@@ -66,8 +75,11 @@ fs_boundary_data()
         then
             fs_face_centres "$p" | awk '{ x[NR] = $0 } END { print NR; print "("; for (i = 1; i <= NR; i++) print "(" x[i] ")"; print ")" }' > "$dir/points"
         fi
-        fs_face_centres "$p" | awk -v F="$F" 'BEGIN { split(F, f, " ") }
-            { x[NR] = sprintf("(%.17g %.17g 0)", (f[1] - 1)*$1 + f[2]*$2, f[3]*$1 + (f[4] - 1)*$2) }
+        fs_face_centres "$p" | awk -v F="$F" 'BEGIN {
+                n = split(F, f, " ")
+                if (n == 4) { split(f[1] " " f[2] " 0 " f[3] " " f[4] " 0 0 0 1", f, " ") } }
+            { x[NR] = sprintf("(%.17g %.17g %.17g)", (f[1] - 1)*$1 + f[2]*$2 + f[3]*$3,
+                  f[4]*$1 + (f[5] - 1)*$2 + f[6]*$3, f[7]*$1 + f[8]*$2 + (f[9] - 1)*$3) }
             END { print NR; print "("; for (i = 1; i <= NR; i++) print x[i]; print ")" }' > "$dir/$t/D"
     done
 }
@@ -379,5 +391,78 @@ check_finite_strain_contact_linear()
     within "$dD" 0 1e-9 || { echo "FAIL: D differs by $dD (limit 1e-9)"; ok=1; }
     [ "$it" = "$itf" ] || { echo "FAIL: $itf outer iterations, solidDisplacementFoam $it"; ok=1; }
     [ "$ok" = 0 ] && echo "partialContact, linearElastic against solidDisplacementFoam: forces differ by $dF, D by $dD (limits 1e-9); outer iterations $itf and $it"
+    return $ok
+}
+
+# The same in 3D: the block 1 x 1 x 1 on 6 x 6 x 6 graded cells, every face
+# held at D = (F - I) X with a general F (shear 0.5 and stretches 1.5, 0.8,
+# 1.2, det F = 1.442) in 4 steps: every cell's Cauchy stress is the
+# Neo-Hookean one at every step, to 1e-8 of |sigma|.
+check_finite_strain_3d()
+{
+    sed -i 's/(0 0 0.1) (1 0 0.1) (1 1 0.1) (0 1 0.1)/(0 0 1) (1 0 1) (1 1 1) (0 1 1)/; s/(8 8 1) simpleGrading (2 0.5 1)/(6 6 6) simpleGrading (2 0.5 1.5)/' system/blockMeshDict
+    sed -i '/^    frontAndBack$/,/}/ s/type empty;/type patch;/' system/blockMeshDict
+    sed -i 's/"(left|right|bottom|top)"/"(left|right|bottom|top|frontAndBack)"/; /^    frontAndBack$/,/}/d' 0/D
+    fs_block_mesh || return 1
+    foamDictionary -entry endTime -set 4 system/controlDict > /dev/null
+    local k F ok=0 worst=0 e ref
+    for k in 0 1 2 3 4
+    do
+        F=$(awk -v k="$k" 'BEGIN { split("1.5 0.5 0.1 0 0.8 0.2 0.1 0 1.2", f, " ")
+            for (i = 1; i <= 9; i++) printf "%.17g ", ((i - 1) % 4 == 0) + k/4*(f[i] - ((i - 1) % 4 == 0)) }')
+        fs_boundary_data "$k" "$F" left right bottom top frontAndBack
+        [ "$k" = 0 ] && continue
+        echo "$k $F" >> steps.txt
+    done
+    fs_solve || return 1
+    while read -r k F
+    do
+        ref=$(fs_nh_sigma $F)
+        e=$(fs_sigma_error "$k" "$ref")
+        echo "step $k, F ($F): sigma (Pa) $ref, largest cell error $e of |sigma|"
+        worst=$(awk -v a="$worst" -v b="$e" 'BEGIN { print (b > a || b != b) ? b : a }')
+    done < steps.txt
+    within "$worst" 0 1e-8 || { echo "FAIL: 3D stress error $worst (limit 1e-8)"; ok=1; }
+    [ "$ok" = 0 ] && echo "3D block, general F (det 1.442) in 4 steps: largest Cauchy stress error $worst of |sigma| (limit 1e-8); outer iterations per step $(tr '\n' ' ' < iterations.txt)"
+    return $ok
+}
+
+# Restart and parallel: the rotated block (finiteStrainRotation's case)
+# restarted from step 5 ends at step 10 with the full run's D and sigma
+# (the solver's state is D alone), to 1e-12; the uniaxial stretch
+# (finiteStrainStretch's case: symmetry planes, traction condition) on 2
+# ranks (decomposition simple, 2 x 1, across the stretch) gives the serial
+# D and sigma to 1e-9.
+check_finite_strain_restart_parallel()
+{
+    local ok=0 dD dS pD pS
+    mkdir rotation stretch && cp -r 0 constant system rotation/ && cp -r 0 constant system stretch/ || return 1
+    (cd rotation && check_finite_strain_rotation > log.rotation) || { echo "FAIL: the rotation run"; return 1; }
+    (
+        cd rotation || exit 1
+        mkdir full && mv 10 full/ && rm -rf 6 7 8 9
+        foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+        finiteStrainDisplacementFoam > log.restart 2>&1 || { tail -n 20 log.restart; exit 1; }
+    ) || return 1
+    dD=$(paste <(field_values rotation/10/D) <(field_values rotation/full/10/D) | max_rel_diff)
+    dS=$(paste <(field_values rotation/10/sigma) <(field_values rotation/full/10/sigma) | max_rel_diff)
+    within "$dD" 0 1e-12 || { echo "FAIL: restart D differs by $dD (limit 1e-12)"; ok=1; }
+    within "$dS" 0 1e-12 || { echo "FAIL: restart sigma differs by $dS (limit 1e-12)"; ok=1; }
+
+    (cd stretch && check_finite_strain_stretch > log.stretch) || { echo "FAIL: the serial stretch run"; return 1; }
+    (
+        cd stretch || exit 1
+        mkdir serial && mv 1 serial/
+        printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n' \
+            > system/decomposeParDict
+        decomposePar -force > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
+        mpirun -np 2 finiteStrainDisplacementFoam -parallel > log.parallel 2>&1 || { tail -n 20 log.parallel; exit 1; }
+        reconstructPar > log.reconstructPar 2>&1 || { tail -n 20 log.reconstructPar; exit 1; }
+    ) || return 1
+    pD=$(paste <(field_values stretch/1/D) <(field_values stretch/serial/1/D) | max_rel_diff)
+    pS=$(paste <(field_values stretch/1/sigma) <(field_values stretch/serial/1/sigma) | max_rel_diff)
+    within "$pD" 0 1e-9 || { echo "FAIL: parallel D differs by $pD (limit 1e-9)"; ok=1; }
+    within "$pS" 0 1e-9 || { echo "FAIL: parallel sigma differs by $pS (limit 1e-9)"; ok=1; }
+    [ "$ok" = 0 ] && echo "restart from step 5 of 10: D $dD, sigma $dS (limits 1e-12); 2 ranks: D $pD, sigma $pS of the serial (limits 1e-9)"
     return $ok
 }
