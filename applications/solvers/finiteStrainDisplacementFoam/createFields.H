@@ -15,8 +15,6 @@ volVectorField D
     mesh
 );
 
-// grad(D) of the last iterate, registered: boundary conditions read the
-// faces' deformation gradient F = I + gradD^T from it
 volTensorField gradD
 (
     IOobject
@@ -48,7 +46,7 @@ volVectorField divSigmaExp
         IOobject::NO_READ,
         IOobject::NO_WRITE
     ),
-    stress.divExplicit(gradD, K, false)
+    stress.divExplicit(fvc::grad(D), K, false)
 );
 
 if (compactNormalStress)

@@ -37,7 +37,8 @@ Description
     linearElastic "sigmaD" (volSymmTensorField, as solidDisplacementFoam),
     neoHookean "PD" (volTensorField, n & PD is the traction per undeformed
     area) and no "sigmaD"; both "gradD", grad(D) of the last iterate (the
-    nagataContact condition takes the faces' deformation from it).  The tractionDisplacement condition is compiled
+    nagataContact condition takes the faces' deformation from it).  The
+    tractionDisplacement condition is compiled
     in (tractionDisplacement/).
 
 Usage
@@ -130,16 +131,26 @@ int main(int argc, char *argv[])
             }
 
             {
-                gradD = fvc::grad(D);
-                stress.correct(gradD);
+                volTensorField gradDNew(fvc::grad(D));
+                stress.correct(gradDNew);
 
                 if (compactNormalStress)
                 {
-                    divSigmaExp = stress.divExplicit(gradD, K, true);
+                    divSigmaExp = stress.divExplicit(gradDNew, K, true);
                 }
                 else
                 {
-                    divSigmaExp += stress.divExplicit(gradD, K, false);
+                    divSigmaExp += stress.divExplicit(gradDNew, K, false);
+                }
+                // the registered copy, value by value (assigning the
+                // whole field changed the linearElastic answers in the
+                // 5th digit: v1912's GeometricField assignment does more
+                // than copy the values)
+                gradD.primitiveFieldRef() = gradDNew.primitiveField();
+                forAll(gradD.boundaryField(), patchi)
+                {
+                    gradD.boundaryFieldRef()[patchi] ==
+                        gradDNew.boundaryField()[patchi];
                 }
             }
 
