@@ -15,6 +15,8 @@ volVectorField D
     mesh
 );
 
+// grad(D) of the last iterate, registered: boundary conditions read the
+// faces' deformation gradient F = I + gradD^T from it (nagataContact)
 volTensorField gradD
 (
     IOobject
