@@ -13,10 +13,11 @@ fs_lambda=$(awk 'BEGIN { printf "%.17g", 0.3e6/(1.3*0.4) }')
 
 # fs_nh_sigma F11 F12 F21 F22 (plane strain) or the 9 components of F: the
 # Neo-Hookean Cauchy stress (mu (b - I) + lambda ln(J) I)/J of the block,
-# "xx xy xz yy yz zz" [Pa]
+# "xx xy xz yy yz zz" [Pa]; with fs_model=neoHookeanIsochoric, CalculiX's
+# form mu/J dev(J^-2/3 b) + K (J - 1) I, K = lambda + 2/3 mu
 fs_nh_sigma()
 {
-    awk -v mu="$fs_mu" -v la="$fs_lambda" -v F="$*" 'BEGIN {
+    awk -v mu="$fs_mu" -v la="$fs_lambda" -v model="${fs_model:-neoHookean}" -v F="$*" 'BEGIN {
         n = split(F, f, " ")
         if (n == 4) { split(f[1] " " f[2] " 0 " f[3] " " f[4] " 0 0 0 1", f, " ") }
         for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) A[i, j] = f[3*i + j + 1]
@@ -24,8 +25,13 @@ fs_nh_sigma()
           + A[0,2]*(A[1,0]*A[2,1] - A[1,1]*A[2,0])
         l = la*log(J)
         for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) {
-            b = 0; for (k = 0; k < 3; k++) b += A[i, k]*A[j, k]
-            s[i, j] = (mu*(b - (i == j)) + (i == j)*l)/J }
+            b[i, j] = 0; for (k = 0; k < 3; k++) b[i, j] += A[i, k]*A[j, k] }
+        trb = b[0,0] + b[1,1] + b[2,2]
+        for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) {
+            if (model == "neoHookeanIsochoric")   # mu/J dev(J^-2/3 b) + K (J - 1) I
+                s[i, j] = mu/J*J^(-2/3)*(b[i, j] - (i == j)*trb/3) + (i == j)*(la + 2*mu/3)*(J - 1)
+            else
+                s[i, j] = (mu*(b[i, j] - (i == j)) + (i == j)*l)/J }
         printf "%.17g %.17g %.17g %.17g %.17g %.17g\n", s[0,0], s[0,1], s[0,2], s[1,1], s[1,2], s[2,2] }'
 }
 
@@ -122,8 +128,9 @@ check_finite_strain_shear()
     do
         fs_boundary_data "$k" "1 0.$k 0 1.$k" left right bottom top
     done
+    mkdir isochoric && cp -r 0 constant system isochoric/ || return 1
     fs_solve || return 1
-    local ok=0 worst=0 e ref
+    local ok=0 worst=0 e ref summary iso
     for k in 1 2 3 4 5
     do
         ref=$(fs_nh_sigma 1 0.$k 0 1.$k)
@@ -132,7 +139,26 @@ check_finite_strain_shear()
         worst=$(awk -v a="$worst" -v b="$e" 'BEGIN { print (b > a || b != b) ? b : a }')
     done
     within "$worst" 0 1e-8 || { echo "FAIL: stress error $worst (limit 1e-8)"; ok=1; }
-    [ "$ok" = 0 ] && echo "shear 0.5 with stretch 1.5 in 5 steps: largest Cauchy stress error $worst of |sigma| (limit 1e-8); outer iterations per step $(tr '\n' ' ' < iterations.txt)"
+    summary="shear 0.5 with stretch 1.5 in 5 steps: largest Cauchy stress error $worst of |sigma| (limit 1e-8); outer iterations per step $(tr '\n' ' ' < iterations.txt)"
+    # the same with CalculiX's form
+    (
+        cd isochoric || exit 1
+        foamDictionary -entry model -set neoHookeanIsochoric constant/mechanicalProperties > /dev/null
+        fs_solve || exit 1
+        worst=0
+        for k in 1 2 3 4 5
+        do
+            ref=$(fs_model=neoHookeanIsochoric fs_nh_sigma 1 0.$k 0 1.$k)
+            e=$(fs_sigma_error "$k" "$ref")
+            echo "neoHookeanIsochoric, gamma 0.$k, stretch 1.$k: sigma (Pa) $ref, largest cell error $e of |sigma|" 1>&2
+            worst=$(awk -v a="$worst" -v b="$e" 'BEGIN { print (b > a || b != b) ? b : a }')
+        done
+        echo "$worst"
+    ) > iso.txt 2> iso.log
+    cat iso.log
+    iso=$(tail -n 1 iso.txt)
+    within "$iso" 0 1e-8 || { echo "FAIL: neoHookeanIsochoric stress error $iso (limit 1e-8)"; ok=1; }
+    [ "$ok" = 0 ] && echo "$summary; neoHookeanIsochoric $iso"
     return $ok
 }
 

@@ -12,6 +12,7 @@ Foam::elasticStress::modelTypeNames
 ({
     { modelType::linearElastic, "linearElastic" },
     { modelType::neoHookean, "neoHookean" },
+    { modelType::neoHookeanIsochoric, "neoHookeanIsochoric" },
 });
 
 
@@ -147,12 +148,15 @@ namespace
 {
 
 //- The Cauchy stress sigma and P^T of one point from its grad(D); false
-//  when det(F) <= 0
+//  when det(F) <= 0.  isochoric: the split form (elasticStress.H),
+//      sigma = mu/J J^-2/3 dev(b - I) + K (J - 1) I
+//  (dev(b) = dev(b - I); J^-2/3 from log1p as well)
 bool neoHookeanPoint
 (
     const Foam::tensor& gradD,
     const Foam::scalar mu,
     const Foam::scalar lambda,
+    const bool isochoric,
     Foam::symmTensor& sigma,
     Foam::tensor& PT,
     Foam::scalar& J
@@ -170,7 +174,16 @@ bool neoHookeanPoint
         return false;
     }
     const symmTensor bMinusI(twoSymm(H) + symm(H & H.T()));
-    sigma = (mu*bMinusI + (lambda*std::log1p(Jm1))*I)/J;
+    if (isochoric)
+    {
+        const scalar K = lambda + 2.0/3.0*mu;
+        const scalar Jm23 = std::exp(-2.0/3.0*std::log1p(Jm1));
+        sigma = (mu*Jm23/J)*dev(bMinusI) + (K*Jm1)*I;
+    }
+    else
+    {
+        sigma = (mu*bMinusI + (lambda*std::log1p(Jm1))*I)/J;
+    }
     PT = J*(inv(I + H) & sigma);
     return true;
 }
@@ -183,6 +196,7 @@ void Foam::elasticStress::correctNeoHookean(const volTensorField& gradD)
     volSymmTensorField& cauchyD = cauchyDPtr_();
     volTensorField& PD = PDPtr_();
 
+    const bool isochoric = model_ == modelType::neoHookeanIsochoric;
     label inverted = 0;
     scalar minJ = GREAT;
     scalar J = 1;
@@ -193,7 +207,7 @@ void Foam::elasticStress::correctNeoHookean(const volTensorField& gradD)
         (
            !neoHookeanPoint
             (
-                gradD[celli], mu_[celli], lambda_[celli],
+                gradD[celli], mu_[celli], lambda_[celli], isochoric,
                 cauchyD[celli], PD[celli], J
             )
         )
@@ -217,7 +231,7 @@ void Foam::elasticStress::correctNeoHookean(const volTensorField& gradD)
         {
             neoHookeanPoint
             (
-                pGradD[facei], pMu[facei], pLambda[facei],
+                pGradD[facei], pMu[facei], pLambda[facei], isochoric,
                 pSigma[facei], pPD[facei], J
             );
         }
@@ -230,7 +244,8 @@ void Foam::elasticStress::correctNeoHookean(const volTensorField& gradD)
     if (inverted)
     {
         FatalErrorInFunction
-            << "model neoHookean: " << inverted << " inverted cells"
+            << "model " << modelTypeNames[model_] << ": " << inverted
+            << " inverted cells"
             << " (det(F) <= 0, min " << minJ << ") at time "
             << gradD.mesh().time().timeName()
             << "; use smaller load increments (deltaT)"

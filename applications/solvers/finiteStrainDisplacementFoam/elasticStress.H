@@ -22,6 +22,14 @@ Description
       area and fvc::div(PD) is Div P); no "sigmaD" is registered, so a
       condition that expects the small-strain stress stops with a message.
       F = I + gradD.T() (OpenFOAM's grad(D)_ij = d D_j/d X_i).
+    - neoHookeanIsochoric: the compressible Neo-Hookean of CalculiX's and
+      Abaqus's *HYPERELASTIC, NEO HOOKE, split into isochoric and
+      volumetric parts,
+          W = mu/2 (J^-2/3 tr(b) - 3) + K/2 (J - 1)^2,   K = lambda + 2/3 mu,
+          sigma = mu/J dev(J^-2/3 b) + K (J - 1) I,
+      (C10 = mu/2, D1 = 2/K in CalculiX's terms), the same small-strain
+      limit; registered like neoHookean.  The two differ at finite strain:
+      a block squeezed 20% carries a few per cent more with this one.
 
 SourceFiles
     elasticStress.C
@@ -51,7 +59,8 @@ public:
     enum class modelType
     {
         linearElastic,
-        neoHookean
+        neoHookean,
+        neoHookeanIsochoric
     };
 
     //- Their keywords

@@ -16,7 +16,9 @@ Description
     - linearElastic (default): small strain, solidDisplacementFoam's
       equations and answers;
     - neoHookean: compressible Neo-Hookean at finite strain,
-      P = mu (F - F^-T) + lambda ln(J) F^-T (elasticStress.H).
+      P = mu (F - F^-T) + lambda ln(J) F^-T (elasticStress.H);
+    - neoHookeanIsochoric: CalculiX's and Abaqus's NEO HOOKE,
+      mu/2 (J^-2/3 tr(b) - 3) + K/2 (J - 1)^2 (elasticStress.H).
 
     Each outer iteration solves (all stresses per density)
         d2dt2(D) = laplacian(K, D) + divSigmaExp,   K = 2 mu + lambda,
@@ -49,7 +51,7 @@ Usage
         E           | Young's modulus, as rho [Pa]               | yes      |
         nu          | Poisson's ratio, as rho                    | yes      |
         planeStress | plane stress (2D); linearElastic only      | yes      |
-        model       | linearElastic or neoHookean                | no       | linearElastic
+        model       | linearElastic, neoHookean or neoHookeanIsochoric | no | linearElastic
     \endtable
 
     system/fvSolution:
