@@ -47,3 +47,47 @@ check_compressed_block()
         END { printf "dragged 1.5 to 3 mm with mu 0.3: Ft/Fn %.6f (within %.1e of mu)\n", last, worst; exit !(worst < 5e-8) }' \
         postProcessing/contact/0/bottom.dat
 }
+
+# The paper's 5.2 half-tube slide at finite strain: the contactor Neo-Hookean
+# (neoHookeanIsochoric, CalculiX's NEO HOOKE with the same E and nu) under
+# finiteStrainDisplacementFoam, against CalculiX with NLGEOM on the same
+# contactor mesh and penalty (tests/reference/calculix/halfTube -nlgeom,
+# 384 facets), each also linear.  The finite-strain change of the mean
+# normal force (NLGEOM over linear) must agree between the two codes to
+# 0.15% of the force, and be there (above 0.2%); |Ft|/|Fn| within 1% of
+# CalculiX's.  The mean force itself differs by the same amount as in the
+# linear runs (the finite-volume and finite-element discretisations of the
+# 100-cell contactor and the 384-facet tube, halfTubeCalculix), reported and
+# bounded by 5%.
+check_half_tube_finite_strain()
+{
+    cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean > /dev/null 2>&1
+    ./Allrun -only 580-nagata > log.Allrun 2>&1 || { tail -n 20 log.Allrun; return 1; }
+    mkdir nh && cp -r run/580-nagata/0 run/580-nagata/constant run/580-nagata/system nh/ && cd nh || return 1
+    foamDictionary -entry model -add neoHookeanIsochoric constant/mechanicalProperties > /dev/null
+    foamDictionary -entry application -set finiteStrainDisplacementFoam system/controlDict > /dev/null
+    finiteStrainDisplacementFoam > log.finiteStrainDisplacementFoam 2>&1 \
+        || { tail -n 20 log.finiteStrainDisplacementFoam; return 1; }
+    awk '!/^#/ && $1 >= 11 - 1e-9 { n++; f += sqrt($5^2 + $6^2 + $7^2); r += sqrt($8^2 + $9^2 + $10^2)/sqrt($5^2 + $6^2 + $7^2) }
+        END { printf "%.8g %.8g\n", f/n, r/n }' postProcessing/contact/0/bottom.dat > ../nh.figures
+    local iterations
+    iterations=$(awk '/Solving for Dx/ { c++ } /^ExecutionTime/ { t++ } END { printf "%.1f", c/t }' log.finiteStrainDisplacementFoam)
+    cd .. || return 1
+    local mode
+    for mode in linear nlgeom
+    do
+        "$top/tests/reference/calculix/halfTube" $([ $mode = nlgeom ] && echo -nlgeom) -dir "$PWD/ccx-$mode" \
+            > log.ccx-$mode 2>&1 || { tail -n 20 log.ccx-$mode; return 1; }
+    done
+    awk -v fl="$(csv_field results.csv 580-nagata mean_Fn)" -v it="$iterations" \
+        -v itl="$(csv_field results.csv 580-nagata iterations_per_increment)" '
+        FILENAME == "nh.figures" { fn = $1; rn = $2; next }
+        FNR == 1 { file++ }
+        { f[file] = $3; r[file] = $7 }
+        END {
+            io = fn/fl - 1; ic = f[2]/f[1] - 1
+            printf "Neo-Hookean over linear: ours %+.3f%% (Fn %.5g, %.5g), CalculiX NLGEOM %+.3f%% (%.5g, %.5g); Fn against CalculiX %+.2f%% (linear %+.2f%%); |Ft|/|Fn| %.5g against %.5g (%+.2f%%); outer iterations per increment %s (linear %s)\n", \
+                100*io, fn, fl, 100*ic, f[2], f[1], 100*(fn/f[2] - 1), 100*(fl/f[1] - 1), rn, r[2], 100*(rn/r[2] - 1), it, itl
+            exit !((io - ic)^2 < 0.0015^2 && io > 0.002 && (rn/r[2] - 1)^2 < 0.01^2 && (fn/f[2] - 1)^2 < 0.05^2)
+        }' nh.figures ccx-linear/summary ccx-nlgeom/summary
+}
