@@ -91,3 +91,39 @@ check_half_tube_finite_strain()
             exit !((io - ic)^2 < 0.0015^2 && io > 0.002 && (rn/r[2] - 1)^2 < 0.01^2 && (fn/f[2] - 1)^2 < 0.05^2)
         }' nh.figures ccx-linear/summary ccx-nlgeom/summary
 }
+
+# The squeezed and dragged Neo-Hookean block (compressedBlock, mu 0.3) on
+# 2 ranks (METIS) and restarted at t = 12 (halfway through the drag): the
+# force history and D at the end equal the serial uninterrupted run's, to
+# 1e-7 on 2 ranks (each run stops its outer iterations at a D residual of
+# 1e-8, reached by different paths) and to 1e-9 restarted (D is written to
+# 10 digits).  The restart needs the solver's written traction gradients
+# and its explicit stress part started as the outer iteration leaves it.
+check_compressed_block_parallel()
+{
+    foamDictionary -entry boundaryField.bottom.frictionCoeff -set 0.3 0/D > /dev/null
+    foamDictionary -entry endTime -set 16 system/controlDict > /dev/null
+    foamDictionary -entry writeInterval -set 4 system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || return 1
+    local d
+    for d in 1 2
+    do
+        mkdir np$d && cp -r 0 constant system np$d/
+        nagata_solve np$d $d || return 1
+    done
+    mkdir restart && cp -r 0 constant system restart/
+    foamDictionary -entry endTime -set 12 restart/system/controlDict > /dev/null
+    nagata_solve restart || return 1
+    foamDictionary -entry endTime -set 16 restart/system/controlDict > /dev/null
+    foamDictionary -entry startFrom -set latestTime restart/system/controlDict > /dev/null
+    nagata_solve restart || return 1
+    local f2 D2 fr Dr
+    f2=$(paste -d' ' <(force_columns np1/postProcessing/contact/0/bottom.dat) \
+        <(force_columns np2/postProcessing/contact/0/bottom.dat) | max_rel_diff)
+    D2=$(paste -d' ' <(field_values np1/16/D) <(field_values np2/16/D) | max_rel_diff)
+    fr=$(paste -d' ' <(tail -n 4 np1/postProcessing/contact/0/bottom.dat | force_columns /dev/stdin) \
+        <(force_columns restart/postProcessing/contact/12/bottom.dat) | max_rel_diff)
+    Dr=$(paste -d' ' <(field_values np1/16/D) <(field_values restart/16/D) | max_rel_diff)
+    echo "Neo-Hookean block, squeezed and dragged (mu 0.3): 2 ranks (METIS) against serial: forces $f2, D $D2; restarted at t = 12: forces $fr, D $Dr (relative)"
+    within "$f2" 0 1e-7 && within "$D2" 0 1e-7 && within "$fr" 0 1e-9 && within "$Dr" 0 1e-9
+}

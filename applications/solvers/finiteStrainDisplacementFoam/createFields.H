@@ -36,7 +36,7 @@ Info<< "Calculating the stress ("
 elasticStress stress(model, D, mu, lambda);
 
 // The explicit part of the D equation's divergence, started as
-// solidDisplacementFoam starts it
+// solidDisplacementFoam starts it (linearElastic)
 Info<< "Calculating explicit part of div(sigma) divSigmaExp\n" << endl;
 volVectorField divSigmaExp
 (
@@ -51,7 +51,13 @@ volVectorField divSigmaExp
     stress.divExplicit(fvc::grad(D), K, false)
 );
 
-if (compactNormalStress)
+if (model != elasticStress::modelType::linearElastic && compactNormalStress)
+{
+    // at finite strain as the outer iteration leaves it, so that a restart
+    // takes the same first step as the uninterrupted run
+    divSigmaExp = stress.divExplicit(gradD, K, true);
+}
+else if (compactNormalStress)
 {
     divSigmaExp -= fvc::laplacian(K, D, "laplacian(DD,D)");
 }

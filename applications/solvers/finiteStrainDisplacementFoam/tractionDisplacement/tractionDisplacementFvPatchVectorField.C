@@ -38,8 +38,21 @@ tractionDisplacementFvPatchVectorField
     traction_("traction", dict, p.size()),
     pressure_("pressure", dict, p.size())
 {
-    fvPatchVectorField::operator=(patchInternalField());
-    gradient() = Zero;
+    // A restart continues from the written gradient and face values: at
+    // finite strain the face values enter the boundary's deformation
+    // gradient and stress, and started from the cells' values (the stock
+    // condition's start) the first iteration after a restart can invert
+    // cells next to the patch
+    if (dict.found("gradient") && dict.found("value"))
+    {
+        gradient() = vectorField("gradient", dict, p.size());
+        fvPatchVectorField::operator=(vectorField("value", dict, p.size()));
+    }
+    else
+    {
+        fvPatchVectorField::operator=(patchInternalField());
+        gradient() = Zero;
+    }
 }
 
 
@@ -174,6 +187,7 @@ void Foam::tractionDisplacementFvPatchVectorField::write(Ostream& os) const
     fvPatchVectorField::write(os);
     traction_.writeEntry("traction", os);
     pressure_.writeEntry("pressure", os);
+    gradient().writeEntry("gradient", os);
     writeEntry("value", os);
 }
 
