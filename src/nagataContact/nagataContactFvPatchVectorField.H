@@ -10,9 +10,12 @@ Group
 Description
     Contact of the patch with a rigid tool whose surface is a triangulated
     file, smoothed by Nagata patches (or flat), for the displacement D of
-    solidDisplacementFoam, 2D and 3D: a penalty pressure p = k max(0, -gap)
-    and a Coulomb friction traction, the gaps from the nagata core's
-    closest-point projection onto the smoothed surface.
+    solidDisplacementFoam or finiteStrainDisplacementFoam, 2D and 3D: a
+    penalty pressure p = k max(0, -gap) and a Coulomb friction traction, the
+    gaps from the nagata core's closest-point projection onto the smoothed
+    surface.  Under finiteStrainDisplacementFoam's Neo-Hookean models the
+    pressure acts on the deformed area, per undeformed area through Nanson's
+    formula (nagataSolverFields); the condition finds the formulation itself.
     (solidEquilibriumDisplacementFoam solves for a correction Dcorr with its
     own boundary conditions: it would need a Dcorr variant of this
     condition, which does not exist yet.)
