@@ -90,7 +90,7 @@ void Foam::nagataContactFvPatchVectorField::project
     const pointField x(atPoints ? deformedPatchPoints() : bodyFacePoints());
     scalarField g(x.size(), radius);
     vectorField m(x.size(), Zero);
-    projectPoints(x, radius, g, m);
+    projectPoints(x, exactPoints(atPoints), radius, g, m);
 
     const septernion motion = toolTransformation();
     const vectorField deformedCf(patch().Cf() + *this);
@@ -111,10 +111,18 @@ void Foam::nagataContactFvPatchVectorField::project
 
 
 // A point the core finds no patch for within radius keeps gap = radius
-// (open); one whose Newton iteration ran out is used, counted as failed
+// (open); one whose Newton iteration ran out is used, counted as failed.
+// Only the points near the tool are projected: a point that was at gap
+// g0 > 0 when last projected and has since moved by s (in the tool's frame)
+// is at least g0 - s from the surface, so while that bound is positive it
+// is open whatever its exact gap, and unless exact says otherwise
+// (a face in contact or with traction left: the schemes use its gap and
+// normal) it keeps the bound and its last normal.  With the debug switch
+// (DebugSwitches { nagataContact 1; }) every point is projected.
 void Foam::nagataContactFvPatchVectorField::projectPoints
 (
     const pointField& x,
+    const boolList& exact,
     const scalar radius,
     scalarField& g,
     vectorField& m
@@ -125,6 +133,9 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
     if (warmPatch_.size() != x.size())
     {
         warmPatch_.setSize(x.size(), -1);
+        lazy_.position.setSize(x.size(), Zero);
+        lazy_.gap.setSize(x.size(), -1);
+        lazy_.normal.setSize(x.size(), Zero);
     }
     summary_.projected = 0;
     summary_.newtonSum = 0;
@@ -133,6 +144,16 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
     forAll(x, i)
     {
         const point inTool = motion.invTransformPoint(x[i]);
+        const scalar bound = lazy_.gap[i] - mag(inTool - lazy_.position[i]);
+        if (!exact[i] && bound > 0 && !debug)
+        {
+            g[i] = bound;
+            m[i] = motion.r().transform(lazy_.normal[i]);
+            continue;
+        }
+        lazy_.position[i] = inTool;
+        lazy_.gap[i] = radius;
+        lazy_.normal[i] = Zero;
         ng_projection pr;
         const ng_status st = ng_project_point
         (
@@ -150,16 +171,43 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
             ++summary_.failed;
             if (st != NG_ERR_MAXITER)
             {
+                lazy_.gap[i] = -1;      // projected again next time
                 continue;
             }
         }
         warmPatch_[i] = pr.patch;
         g[i] = pr.gap;
-        m[i] = motion.r().transform
-        (
-            vector(pr.normal[0], pr.normal[1], pr.normal[2])
-        );
+        lazy_.gap[i] = pr.gap;
+        lazy_.normal[i] = vector(pr.normal[0], pr.normal[1], pr.normal[2]);
+        m[i] = motion.r().transform(lazy_.normal[i]);
     }
+}
+
+
+Foam::boolList Foam::nagataContactFvPatchVectorField::exactPoints
+(
+    const bool atPoints
+) const
+{
+    boolList faceExact(size());
+    forAll(faceExact, i)
+    {
+        faceExact[i] = state_.active[i] || magSqr(state_.traction[i]) > 0;
+    }
+    if (!atPoints)
+    {
+        return faceExact;
+    }
+    const labelListList& pointFaces = patch().patch().pointFaces();
+    boolList pointExact(pointFaces.size(), false);
+    forAll(pointFaces, pi)
+    {
+        for (const label facei : pointFaces[pi])
+        {
+            pointExact[pi] = pointExact[pi] || faceExact[facei];
+        }
+    }
+    return pointExact;
 }
 
 
@@ -353,8 +401,11 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
             // value: then the first iteration after a restart sees them
             // exactly where they are anchored (zero slip, as in the
             // uninterrupted run), not off by the written precision, which
-            // the stiff k_t would turn into a spurious traction
-            anchorAtFaces();
+            // the stiff k_t would turn into a spurious traction.  At t = 0
+            // (a decomposed initial field) the tool is at rest and its
+            // motion is not asked (v1912's motion tables read and write
+            // out of bounds at t = 0: it corrupted a body point on 2 ranks)
+            anchorAtFaces(db().time().value() == 0);
         }
     }
     else
@@ -445,6 +496,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     offsetTimeIndex_(-1),
     offsetsPending_(ptf.offsetsPending_),
     warmPatch_(ptf.warmPatch_),
+    lazy_(ptf.lazy_),
     step_(ptf.step_),
     summary_(ptf.summary_)
 {}
@@ -467,6 +519,7 @@ void Foam::nagataContactFvPatchVectorField::autoMap(const fvPatchFieldMapper& m)
     state_.autoMap(m);
     relaxation_.forget();
     warmPatch_.clear();
+    lazy_ = lazyProjection();
 }
 
 
@@ -489,6 +542,7 @@ void Foam::nagataContactFvPatchVectorField::rmap
     state_.rmap(t.state_, addr);
     relaxation_.forget();
     warmPatch_.clear();
+    lazy_ = lazyProjection();
 }
 
 

@@ -100,6 +100,12 @@ Note
     for releaseIterations outer iterations in a row.  searchRadius is
     computed once, from the undeformed faces, when not given.
 
+    Only the points near the tool are projected on each outer iteration: a
+    point last found at gap g0 > 0 that has since moved by s (in the tool's
+    frame) is at least g0 - s away, and while that bound is positive (and
+    its face is not in contact) it is not projected again; its gap is the
+    bound.  DebugSwitches { nagataContact 1; } projects every point.
+
     trimSolverPerformance: OpenFOAM's solver performance record of a time
     step grows with every solve, and its bookkeeping is quadratic in the
     outer iterations; trimmed, the residuals function object reports the
@@ -232,6 +238,16 @@ private:
         //- The patch each point was projected onto last (warm start)
         labelList warmPatch_;
 
+        //- Where each evaluation point was last projected (tool frame),
+        //- its gap then (< 0: to be projected) and its normal (tool frame)
+        struct lazyProjection
+        {
+            pointField position;
+            scalarField gap;
+            vectorField normal;
+        };
+        lazyProjection lazy_;
+
         stepCounters step_;
 
         summary summary_;
@@ -255,15 +271,22 @@ private:
             const scalar radius
         );
 
-        //- Project points x (tool frame) onto the surface: gap (radius
-        //- where none is found), unit normal (global frame); counts them
+        //- Project points x onto the surface: gap (radius where none is
+        //- found), unit normal (global frame); points not exact whose last
+        //- gap bounds them away from the tool keep a bound; counts the
+        //- projected
         void projectPoints
         (
             const pointField& x,
+            const boolList& exact,
             const scalar radius,
             scalarField& g,
             vectorField& m
         );
+
+        //- The evaluation points whose gaps must be exact: of faces in
+        //- contact or with traction left
+        boolList exactPoints(const bool atPoints) const;
 
         //- Point gaps and normals to the faces by inverse distance (the
         //- paper), the points x deformed, the faces' centres xf

@@ -1603,3 +1603,46 @@ check_valgrind()
     [ "$ok" = 0 ] && echo "valgrind:$summary nothing definitely lost"
     return $ok
 }
+
+# Lazy projection: a point far from the tool is not projected again while
+# its last gap, less how far it has moved, keeps it away.  The partial
+# contact (faces entering contact over the iterations), implicit and
+# explicit, and with evaluateAt points: D and the forces must equal, digit
+# for digit, the run that projects every point (DebugSwitches nagataContact 1).
+check_lazy_projection()
+{
+    mkdir -p constant/triSurface
+    make_indenter
+    blockMesh > log.blockMesh 2>&1 || return 1
+    cp 0/D D.orig
+    local v ok=0 summary=""
+    for v in implicit-surface explicit-surface implicit-points
+    do
+        local d
+        for d in lazy exact
+        do
+            mkdir -p $v-$d && cp -r 0 constant system $v-$d/
+            cp D.orig $v-$d/0/D
+            foamDictionary -entry boundaryField.top.contactScheme -set ${v%-*} $v-$d/0/D > /dev/null
+            foamDictionary -entry boundaryField.top.evaluateAt -add ${v#*-} $v-$d/0/D > /dev/null
+            [ $d = exact ] && foamDictionary -entry DebugSwitches -add '{ nagataContact 1; }' \
+                $v-$d/system/controlDict > /dev/null
+            (cd $v-$d && solidDisplacementFoam > log.solidDisplacementFoam 2>&1) \
+                || { tail -n 20 $v-$d/log.solidDisplacementFoam; return 1; }
+        done
+        local n
+        n=$(grep -c 'Solving for Dx' $v-lazy/log.solidDisplacementFoam)
+        if cmp -s <(field_values $v-lazy/1/D) <(field_values $v-exact/1/D) \
+            && cmp -s <(force_columns $v-lazy/postProcessing/contact/0/top.dat) \
+                <(force_columns $v-exact/postProcessing/contact/0/top.dat) \
+            && [ "$n" = "$(grep -c 'Solving for Dx' $v-exact/log.solidDisplacementFoam)" ]
+        then
+            summary="$summary $v: D, forces and $n outer iterations identical;"
+        else
+            echo "FAIL: $v: lazy and exact projection differ"
+            ok=1
+        fi
+    done
+    echo "$summary"
+    return $ok
+}
