@@ -1,11 +1,16 @@
 /*
- * bvh.c - bounding-volume hierarchy over the patches' control-net boxes, and
- * the candidate test shared with the brute-force reference.
+ * bvh.c - bounding-volume hierarchy over the patches' control-net boxes, the
+ * patch records a query reads, and the candidate test and lower bound shared
+ * with the brute-force reference.
  *
  * Build: top-down, split at the median of the box centres along the longest
  * axis of their extent (quickselect, so O(n log n) overall), leaves of at
- * most NG_LEAF_SIZE patches.  Children of a node are stored next to each
- * other.  The hierarchy stores no radius: a query pads by its own radius.
+ * most NG_LEAF_SIZE patches.  Stored compactly: each
+ * inner node holds both children's boxes (one cache line, single precision
+ * in a frame local to the surface, rounded outward), so a query tests both
+ * children from the parent it has already read; the patch records follow
+ * the leaf order, so a leaf's patches are contiguous.  The hierarchy stores
+ * no radius: a query pads by its own radius.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -49,7 +54,15 @@ static void quickselect(const ng_surface *s, ng_index *idx, size_t n, size_t k,
     }
 }
 
-static void node_bounds(const ng_surface *s, ng_bvh_node *node)
+/* A node of the build: a range of order[] and its box. */
+typedef struct build_node
+{
+    double lo[3], hi[3];
+    ng_index first;
+    ng_index count;
+} build_node;
+
+static void node_bounds(const ng_surface *s, const ng_index *order, build_node *node)
 {
     for (int i = 0; i < 3; ++i)
     {
@@ -58,39 +71,29 @@ static void node_bounds(const ng_surface *s, ng_bvh_node *node)
     }
     for (ng_index j = node->first; j < node->first + node->count; ++j)
     {
-        const double *b = s->boxes + 6*s->order[j];
+        const double *b = s->boxes + 6*order[j];
         for (int i = 0; i < 3; ++i)
         {
-            node->lo[i] = fmin(node->lo[i], b[i]);
-            node->hi[i] = fmax(node->hi[i], b[3 + i]);
+            node->lo[i] = b[i] < node->lo[i] ? b[i] : node->lo[i];
+            node->hi[i] = b[3 + i] > node->hi[i] ? b[3 + i] : node->hi[i];
         }
     }
 }
 
-ng_status ng_bvh_build(ng_surface *s)
+/* Top-down median splits of order[] into build nodes (children of an inner
+ * node at first, first + 1; count 0 marks an inner node); returns the count
+ * of nodes. */
+static size_t split_nodes(const ng_surface *s, ng_index *order, build_node *nodes,
+                           size_t cap)
 {
-    size_t nt = s->n_tris;
-    size_t cap = 2*nt + 1; /* a binary tree over nt leaves at most */
-    s->order = malloc(nt*sizeof *s->order);
-    s->nodes = malloc(cap*sizeof *s->nodes);
-    if (!s->order || !s->nodes)
-    {
-        return NG_ERR_NOMEM;
-    }
-    for (size_t t = 0; t < nt; ++t)
-    {
-        s->order[t] = (ng_index)t;
-    }
-
-    /* nodes to split: an explicit stack of indices */
     size_t stack[NG_STACK_DEPTH], depth = 0, n_nodes = 1;
-    s->nodes[0].first = 0;
-    s->nodes[0].count = (ng_index)nt;
-    node_bounds(s, &s->nodes[0]);
+    nodes[0].first = 0;
+    nodes[0].count = (ng_index)s->n_tris;
+    node_bounds(s, order, &nodes[0]);
     stack[depth++] = 0;
     while (depth)
     {
-        ng_bvh_node *node = &s->nodes[stack[--depth]];
+        build_node *node = &nodes[stack[--depth]];
         if (node->count <= NG_LEAF_SIZE)
         {
             continue;
@@ -102,9 +105,9 @@ ng_status ng_bvh_build(ng_surface *s)
         {
             for (int i = 0; i < 3; ++i)
             {
-                double c = centre(s, s->order[j], i);
-                clo[i] = fmin(clo[i], c);
-                chi[i] = fmax(chi[i], c);
+                double c = centre(s, order[j], i);
+                clo[i] = c < clo[i] ? c : clo[i];
+                chi[i] = c > chi[i] ? c : chi[i];
             }
         }
         int axis = 0;
@@ -116,77 +119,281 @@ ng_status ng_bvh_build(ng_surface *s)
             }
         }
         size_t n = (size_t)node->count, half = n/2;
-        quickselect(s, s->order + node->first, n, half, axis);
+        quickselect(s, order + node->first, n, half, axis);
 
         if (n_nodes + 2 > cap || depth + 2 > NG_STACK_DEPTH)
         {
             continue; /* cannot happen: stay a leaf */
         }
-        ng_bvh_node *left = &s->nodes[n_nodes], *right = &s->nodes[n_nodes + 1];
+        build_node *left = &nodes[n_nodes], *right = &nodes[n_nodes + 1];
         left->first = node->first;
         left->count = (ng_index)half;
         right->first = node->first + (ng_index)half;
         right->count = node->count - (ng_index)half;
-        node_bounds(s, left);
-        node_bounds(s, right);
+        node_bounds(s, order, left);
+        node_bounds(s, order, right);
         node->first = (ng_index)n_nodes;
         node->count = 0;
         stack[depth++] = n_nodes;
         stack[depth++] = n_nodes + 1;
         n_nodes += 2;
     }
-    s->n_nodes = n_nodes;
-    ng_bvh_node *fit = realloc(s->nodes, n_nodes*sizeof *s->nodes);
-    if (fit)
+    return n_nodes;
+}
+
+/* A box coordinate in the local frame, rounded down (dir < 0) or up by one
+ * float step beyond the double rounding, and by pad. */
+static float outward(double x, double pad, int dir)
+{
+    float f = (float)(dir < 0 ? x - pad : x + pad);
+    return nextafterf(f, dir < 0 ? -HUGE_VALF : HUGE_VALF);
+}
+
+/*
+ * The compact hierarchy from the build nodes: inner nodes in depth-first
+ * (pre-)order, each holding its children's boxes in single precision in the
+ * frame of the surface's box centre (rounded outward by a step and by 1e-7
+ * of the surface's extent, so a single-precision box holds the double one
+ * and a query's own rounding of p - origin cannot prune a patch the
+ * brute-force test keeps); leaves as references into the records.
+ */
+static ng_status compact(ng_surface *s, const build_node *b, ng_index *inner_of)
+{
+    double extent = 0;
+    for (int i = 0; i < 3; ++i)
     {
-        s->nodes = fit;
+        s->root_lo[i] = b[0].lo[i];
+        s->root_hi[i] = b[0].hi[i];
+        s->origin[i] = 0.5*(b[0].lo[i] + b[0].hi[i]);
+        extent = fmax(extent, b[0].hi[i] - b[0].lo[i]);
+    }
+    double pad = 1e-7*extent;
+    if (b[0].count != 0)
+    {
+        s->root = NG_LEAF_REF(b[0].first, b[0].count);
+        s->n_nodes = 0;
+        return NG_OK;
+    }
+    /* number the inner nodes depth first */
+    size_t stack[NG_STACK_DEPTH], depth = 0, n = 0;
+    stack[depth++] = 0;
+    while (depth)
+    {
+        size_t i = stack[--depth];
+        inner_of[i] = (ng_index)n++;
+        for (int c = 1; c >= 0; --c)
+        {
+            size_t k = (size_t)b[i].first + (size_t)c;
+            if (b[k].count == 0)
+            {
+                stack[depth++] = k;
+            }
+        }
+    }
+    s->n_nodes = n;
+    s->root = 0;
+    s->nodes = aligned_alloc(64, n*sizeof *s->nodes);
+    if (!s->nodes)
+    {
+        return NG_ERR_NOMEM;
+    }
+    depth = 0;
+    stack[depth++] = 0;
+    while (depth)
+    {
+        size_t i = stack[--depth];
+        ng_bvh_node *node = &s->nodes[inner_of[i]];
+        memset(node, 0, sizeof *node);
+        for (int c = 0; c < 2; ++c)
+        {
+            const build_node *k = &b[b[i].first + c];
+            for (int a = 0; a < 3; ++a)
+            {
+                node->lo[c][a] = outward(k->lo[a] - s->origin[a], pad, -1);
+                node->hi[c][a] = outward(k->hi[a] - s->origin[a], pad, 1);
+            }
+            if (k->count == 0)
+            {
+                node->child[c] = inner_of[b[i].first + c];
+                stack[depth++] = (size_t)b[i].first + (size_t)c;
+            }
+            else
+            {
+                node->child[c] = NG_LEAF_REF(k->first, k->count);
+            }
+        }
     }
     return NG_OK;
 }
 
 /*
- * The paper's test: the axis-aligned box of the patch (its control net) within
- * radius of p, then the separating-axis theorem between the control net's
- * convex hull, which contains the patch, and the ball B(p, radius): the flat
- * triangle's normal and its three in-plane edge normals are tried as axes
- * (the coordinate axes are the box test).  The hull projects onto an axis a
- * inside [min cp.a, max cp.a] and the ball inside p.a -+ radius.
+ * The record of patch t: its box, and the separating axes of the paper's
+ * test between the control net's convex hull, which contains the patch, and
+ * a ball: the flat triangle's normal and its three in-plane edge normals (the
+ * coordinate axes are the box test), with the hull's interval
+ * [min cp.a, max cp.a] along each.
  */
-int ng_patch_may_touch(const ng_surface *s, ng_index t, const double p[3],
-                       double radius)
+static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
 {
-    if (ng_box_dist2(s->boxes + 6*t, s->boxes + 6*t + 3, p) > radius*radius)
-    {
-        return 0;
-    }
+    memcpy(r->lo, s->boxes + 6*t, sizeof r->lo);
+    memcpy(r->hi, s->boxes + 6*t + 3, sizeof r->hi);
+    r->tri = t;
     double cp[10][3];
     int n_cp = ng_patch_net(s, t, cp);
-    double axes[4][3];
     const double *n = s->flat_normal + 3*t;
-    memcpy(axes[0], n, sizeof axes[0]);
+    memcpy(r->axis[0], n, sizeof r->axis[0]);
     for (int k = 0; k < 3; ++k)
     {
         double e[3];
         ng_sub(cp[(k + 1)%3], cp[k], e);
-        ng_cross(e, n, axes[1 + k]);
-        ng_normalise(axes[1 + k]);
+        ng_cross(e, n, r->axis[1 + k]);
+        ng_normalise(r->axis[1 + k]);
     }
     for (int a = 0; a < 4; ++a)
     {
         double lo = HUGE_VAL, hi = -HUGE_VAL;
         for (int k = 0; k < n_cp; ++k)
         {
-            double x = ng_dot(cp[k], axes[a]);
-            lo = fmin(lo, x);
-            hi = fmax(hi, x);
+            double x = ng_dot(cp[k], r->axis[a]);
+            lo = x < lo ? x : lo;
+            hi = x > hi ? x : hi;
         }
-        double pc = ng_dot(p, axes[a]);
-        if (pc + radius < lo || pc - radius > hi)
+        r->axis_lo[a] = lo;
+        r->axis_hi[a] = hi;
+    }
+    const ng_index *v = s->tris + 3*t;
+    r->coord = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        memcpy(r->corner[k], s->points + 3*v[k], sizeof r->corner[k]);
+        for (int i = 0; i < 3; ++i)
         {
-            return 0;
+            double m = fabs(r->corner[k][i]);
+            r->coord = m > r->coord ? m : r->coord;
         }
     }
-    return 1;
+    r->size = s->size[t];
+}
+
+ng_status ng_bvh_build(ng_surface *s)
+{
+    size_t nt = s->n_tris;
+    size_t cap = 2*nt + 1; /* a binary tree over nt leaves at most */
+    if (nt >= ((size_t)1 << 27))
+    {
+        return NG_ERR_INVALID; /* beyond the leaf references' range */
+    }
+    ng_index *order = malloc(nt*sizeof *order);
+    build_node *b = malloc(cap*sizeof *b);
+    ng_index *inner_of = malloc(cap*sizeof *inner_of);
+    s->recs = malloc(nt*sizeof *s->recs);
+    s->slot = malloc(nt*sizeof *s->slot);
+    if (!order || !b || !inner_of || !s->recs || !s->slot)
+    {
+        free(order);
+        free(b);
+        free(inner_of);
+        return NG_ERR_NOMEM;
+    }
+    for (size_t t = 0; t < nt; ++t)
+    {
+        order[t] = (ng_index)t;
+    }
+    split_nodes(s, order, b, cap);
+    ng_status st = compact(s, b, inner_of);
+    if (st != NG_OK)
+    {
+        free(order);
+        free(b);
+        free(inner_of);
+        return st;
+    }
+    for (size_t j = 0; j < nt; ++j)
+    {
+        fill_rec(s, order[j], &s->recs[j]);
+        s->slot[order[j]] = (ng_index)j;
+        s->coord = fmax(s->coord, s->recs[j].coord);
+    }
+    free(order);
+    free(b);
+    free(inner_of);
+    free(s->boxes);
+    s->boxes = NULL;
+    return NG_OK;
+}
+
+/*
+ * The paper's test and a lower bound on the distance from p to the patch.
+ * The test: the axis-aligned box of the patch (its control net) within
+ * radius of p, then the separating-axis theorem between the control net's
+ * hull and the ball B(p, radius) on the record's precomputed axes: the ball
+ * projects onto an axis a inside p.a -+ radius.  The bound: the hull lies in
+ * its box and, for each edge axis e, in the intersection of its slabs along
+ * the normal n and along e, which are orthogonal, so the distance to the
+ * hull is at least the box distance and sqrt(s_n^2 + s_e^2), s_a the
+ * distance of p.a from the hull's interval along a.  Returns the squared
+ * bound, or -1 when the test separates the patch from the ball.
+ */
+static double patch_bound2(const ng_patch_rec *r, const double p[3], double radius)
+{
+    double box2 = ng_box_dist2(r->lo, r->hi, p);
+    if (box2 > radius*radius)
+    {
+        return -1;
+    }
+    double sep[4];
+    for (int a = 0; a < 4; ++a)
+    {
+        double pc = ng_dot(p, r->axis[a]), lo = r->axis_lo[a], hi = r->axis_hi[a];
+        if (pc + radius < lo || pc - radius > hi)
+        {
+            return -1;
+        }
+        sep[a] = pc < lo ? lo - pc : (pc > hi ? pc - hi : 0);
+    }
+    double e = sep[1] > sep[2] ? sep[1] : sep[2];
+    e = sep[3] > e ? sep[3] : e;
+    double slab2 = sep[0]*sep[0] + e*e;
+    return slab2 > box2 ? slab2 : box2;
+}
+
+int ng_patch_may_touch(const ng_patch_rec *r, const double p[3], double radius)
+{
+    return patch_bound2(r, p, radius) >= 0;
+}
+
+double ng_patch_bound2(const ng_patch_rec *r, const double p[3], double radius)
+{
+    return patch_bound2(r, p, radius);
+}
+
+/* The candidates of a leaf, nearest lower bound first: the records (offsets
+ * from the leaf's first) whose test passes at radius and whose squared
+ * bound is at most limit2, in idx[], their bounds in bound2[] (insertion
+ * sort of at most 7); returns their count. */
+int ng_leaf_candidates(const ng_surface *s, int32_t ref, const double p[3],
+                       double radius, double limit2, int idx[8], double bound2[8])
+{
+    const ng_patch_rec *r = s->recs + NG_LEAF_FIRST(ref);
+    int n = 0;
+    for (int j = 0; j < NG_LEAF_COUNT(ref); ++j)
+    {
+        double b2 = patch_bound2(&r[j], p, radius);
+        if (!(b2 >= 0 && b2 <= limit2))
+        {
+            continue;
+        }
+        int k = n++;
+        while (k > 0 && bound2[k - 1] > b2)
+        {
+            idx[k] = idx[k - 1];
+            bound2[k] = bound2[k - 1];
+            --k;
+        }
+        idx[k] = j;
+        bound2[k] = b2;
+    }
+    return n;
 }
 
 static int compare_index(const void *a, const void *b)
@@ -204,7 +411,7 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
     {
         for (size_t t = 0; t < s->n_tris; ++t)
         {
-            if (ng_patch_may_touch(s, (ng_index)t, p, radius))
+            if (ng_patch_may_touch(&s->recs[s->slot[t]], p, radius))
             {
                 if (count < capacity) patches[count] = (ng_index)t;
                 ++count;
@@ -213,27 +420,35 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
         return count;
     }
 
-    size_t stack[NG_STACK_DEPTH], depth = 0;
-    stack[depth++] = 0;
+    double r2 = radius*radius, pl[3];
+    ng_to_local(s, p, pl);
+    int32_t stack[NG_STACK_DEPTH];
+    size_t depth = 0;
+    if (ng_box_dist2(s->root_lo, s->root_hi, p) <= r2)
+    {
+        stack[depth++] = s->root;
+    }
     while (depth)
     {
-        const ng_bvh_node *node = &s->nodes[stack[--depth]];
-        if (ng_box_dist2(node->lo, node->hi, p) > radius*radius)
+        int32_t ref = stack[--depth];
+        if (ref >= 0)
         {
-            continue;
-        }
-        if (node->count == 0)
-        {
-            stack[depth++] = (size_t)node->first;
-            stack[depth++] = (size_t)node->first + 1;
-            continue;
-        }
-        for (ng_index j = node->first; j < node->first + node->count; ++j)
-        {
-            ng_index t = s->order[j];
-            if (ng_patch_may_touch(s, t, p, radius))
+            const ng_bvh_node *node = &s->nodes[ref];
+            for (int c = 0; c < 2; ++c)
             {
-                if (count < capacity) patches[count] = t;
+                if (ng_node_dist2(node, c, pl) <= r2)
+                {
+                    stack[depth++] = node->child[c];
+                }
+            }
+            continue;
+        }
+        const ng_patch_rec *r = s->recs + NG_LEAF_FIRST(ref);
+        for (int j = NG_LEAF_COUNT(ref); j > 0; --j, ++r)
+        {
+            if (ng_patch_may_touch(r, p, radius))
+            {
+                if (count < capacity) patches[count] = r->tri;
                 ++count;
             }
         }

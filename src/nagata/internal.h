@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "nagata/patch.h"
 #include "nagata/project.h"
@@ -21,14 +22,39 @@ enum ng_edge_flag
     NG_EDGE_GUARDED = 4     /* coefficient limited by the guard */
 };
 
-/* One node of the bounding-volume hierarchy: an inner node has count 0 and
- * children first, first + 1; a leaf holds order[first .. first + count). */
+/* A child reference of the hierarchy: >= 0 an inner node, < 0 a leaf of
+ * the patch records first .. first + count - 1 (count <= 7), coded as
+ * -1 - (first << 3 | count). */
+#define NG_LEAF_REF(first, count) (-1 - (((int32_t)(first) << 3) | (int32_t)(count)))
+#define NG_LEAF_FIRST(ref) ((-1 - (ref)) >> 3)
+#define NG_LEAF_COUNT(ref) ((-1 - (ref)) & 7)
+
+/* An inner node of the hierarchy: the boxes of its two children, in single
+ * precision in the surface's local frame (coordinates minus s->origin,
+ * rounded outward), and their references; 64 bytes, one cache line. */
 typedef struct ng_bvh_node
 {
-    double lo[3], hi[3];
-    ng_index first;
-    ng_index count;
+    float lo[2][3], hi[2][3];
+    int32_t child[2];
+    int32_t pad[2];
 } ng_bvh_node;
+
+/* What a query reads of one patch, in hierarchy (leaf) order: its
+ * control-net box; the separating axes of the candidate test (the flat
+ * triangle's normal, then its three in-plane edge normals) with the
+ * control net's interval along each; the flat triangle's corners (the
+ * start of Newton), the largest magnitude of their coordinates and the
+ * patch size (of the Newton tolerance); and the triangle it belongs to. */
+typedef struct ng_patch_rec
+{
+    double lo[3], hi[3];
+    double axis[4][3];
+    double axis_lo[4], axis_hi[4];
+    double corner[3][3];
+    double coord;
+    double size;
+    ng_index tri;
+} ng_patch_rec;
 
 struct ng_surface
 {
@@ -54,12 +80,18 @@ struct ng_surface
     double *net;              /* arc model, 30 per triangle: the cubic net
                                  (ng_arc_net order) */
     double *flat_normal;      /* 3 per triangle, unit, flip applied */
-    double *boxes;            /* 6 per triangle: control-net box lo, hi */
+    double *boxes;            /* 6 per triangle: control-net box lo, hi (build
+                                 only: freed once the hierarchy holds them) */
     double *size;             /* 1 per triangle: longest edge */
 
-    ng_bvh_node *nodes;
+    ng_bvh_node *nodes;       /* inner nodes, the root first */
     size_t n_nodes;
-    ng_index *order;          /* triangles in leaf order */
+    int32_t root;             /* reference of the root (a leaf when small) */
+    double origin[3];         /* of the nodes' local frame */
+    double root_lo[3], root_hi[3]; /* the surface's box */
+    double coord;             /* largest magnitude of the points' coordinates */
+    ng_patch_rec *recs;       /* one per patch, in leaf order */
+    ng_index *slot;           /* per triangle: its record */
 };
 
 /* ---- vectors ---- */
@@ -165,6 +197,20 @@ static inline double ng_box_dist2(const double lo[3], const double hi[3],
     return d2;
 }
 
+/* The squared distance from pl (in the local frame) to the box of child c
+ * of node; plain comparisons, no libm calls. */
+static inline double ng_node_dist2(const ng_bvh_node *node, int c, const double pl[3])
+{
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+        double lo = node->lo[c][i], hi = node->hi[c][i];
+        double d = pl[i] < lo ? lo - pl[i] : (pl[i] > hi ? pl[i] - hi : 0);
+        d2 += d*d;
+    }
+    return d2;
+}
+
 /* ---- between the .c files ---- */
 
 /* normals.c: corner normals (crease-aware, boundary-corrected); needs
@@ -180,12 +226,26 @@ void ng_build_patches(ng_surface *s);
 int ng_patch_net(const ng_surface *s, ng_index t, double cp[10][3]);
 
 /* bvh.c */
+static inline void ng_to_local(const ng_surface *s, const double p[3], double pl[3])
+{
+    ng_sub(p, s->origin, pl);
+}
+
 ng_status ng_bvh_build(ng_surface *s);
 
 /* The paper's candidate test, shared by both search paths: the patch's box
  * within radius of p and no separating axis between its control net and the
  * ball. */
-int ng_patch_may_touch(const ng_surface *s, ng_index t, const double p[3],
-                       double radius);
+int ng_patch_may_touch(const ng_patch_rec *r, const double p[3], double radius);
+
+/* The same test, and a lower bound on the distance from p to the patch:
+ * the squared bound, or -1 when the patch cannot come within radius. */
+double ng_patch_bound2(const ng_patch_rec *r, const double p[3], double radius);
+
+/* The candidates of leaf ref that pass the test at radius with a squared
+ * bound at most limit2, nearest bound first: their offsets from the leaf's
+ * first record in idx, their squared bounds in bound2; returns the count. */
+int ng_leaf_candidates(const ng_surface *s, int32_t ref, const double p[3],
+                       double radius, double limit2, int idx[8], double bound2[8]);
 
 #endif

@@ -725,6 +725,7 @@ void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
 
 void ng_patch_box(const ng_surface *s, ng_index t, double lo[3], double hi[3])
 {
-    memcpy(lo, s->boxes + 6*t, 3*sizeof *lo);
-    memcpy(hi, s->boxes + 6*t + 3, 3*sizeof *hi);
+    const ng_patch_rec *r = &s->recs[s->slot[t]];
+    memcpy(lo, r->lo, sizeof r->lo);
+    memcpy(hi, r->hi, sizeof r->hi);
 }

@@ -258,22 +258,16 @@ enum
     NG_STEP_COLLAPSED       /* not moved: no 2D step on a collapsed patch */
 };
 
-/* The convergence tolerance on patch t: step_tol times the patch size plus
+/* The convergence tolerance on patch r: step_tol times the patch size plus
  * the round-off of the coordinates (8 ulp of the largest of p and the
  * corners), which is also returned in *roundoff. */
-static double patch_tolerance(const ng_surface *surf, ng_index t, const double p[3],
+static double patch_tolerance(const ng_patch_rec *r, const double p[3],
                               double step_tol, double *roundoff)
 {
-    const ng_index *v = surf->tris + 3*t;
-    double h = surf->size[t];
     double coord = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
-    for (int k = 0; k < 3; ++k)
-    {
-        const double *x = surf->points + 3*v[k];
-        coord = fmax(coord, fmax(fmax(fabs(x[0]), fabs(x[1])), fabs(x[2])));
-    }
+    coord = fmax(coord, r->coord);
     *roundoff = 8*DBL_EPSILON*coord;
-    return step_tol*h + *roundoff;
+    return step_tol*r->size + *roundoff;
 }
 
 /* The active bounds at s: those it sits on with the gradient g pointing
@@ -447,13 +441,12 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
 {
     ng_project_config def = ng_project_config_default();
     const ng_project_config *cfg = config ? config : &def;
-    const ng_index *v = surf->tris + 3*t;
+    const ng_patch_rec *r = &surf->recs[surf->slot[t]];
     double roundoff;
-    double tol = patch_tolerance(surf, t, p, cfg->step_tol, &roundoff);
+    double tol = patch_tolerance(r, p, cfg->step_tol, &roundoff);
 
     double s[2];
-    flat_closest(surf->points + 3*v[0], surf->points + 3*v[1],
-                 surf->points + 3*v[2], p, s);
+    flat_closest(r->corner[0], r->corner[1], r->corner[2], p, s);
     out->status = NG_OK;
     out->iterations = 0;
     out->patches_tested = 1;
@@ -498,10 +491,13 @@ static void not_found(const double p[3], double radius, ng_status status,
     out->distance = out->gap = radius;
 }
 
-/* The state of a search for the closest patch: the best projection so far
- * (valid once have is set), the distance that prunes the search (the
- * radius while the best is collapsed or there is none) and the count of
- * patches tested. */
+/* The state of a search for the closest patch: the best candidate so far
+ * (valid once have is set; its patch, eta, zeta, distance, status,
+ * iterations and collapsed flag: finish() fills the rest once, for the
+ * winner), the distance that prunes the search (the radius, or the warm
+ * patch's upper bound, while the best is collapsed or there is none), the
+ * round-off allowed to the lower bounds, and the count of patches projected
+ * on. */
 typedef struct search_state
 {
     const ng_surface *surf;
@@ -510,70 +506,159 @@ typedef struct search_state
     const ng_project_config *cfg;
     ng_projection best, trial;
     int have, tested;
-    double best_d;
+    double best_d, slack;
 } search_state;
 
-/* Project on patch t and keep it when it beats the best so far. */
-static void try_patch(search_state *q, ng_index t)
+/* Project on the patch of record r: from the flat triangle's closest point,
+ * Newton on a curved patch, nothing more on a flat one (the flat point is
+ * exact: its distance is taken as the flat patch's polynomial, c00 + eta
+ * c10 + zeta c01, would give it); keep it when it beats the best so far. */
+static void project_candidate(search_state *q, const ng_patch_rec *r)
 {
-    ng_project_on_patch(q->surf, t, q->p, q->cfg, &q->trial);
-    ++q->tested;
-    if (beats(&q->trial, q->radius, q->have, &q->best))
+    const double *p = q->p;
+    ng_projection *tr = &q->trial;
+    double s[2];
+    flat_closest(r->corner[0], r->corner[1], r->corner[2], p, s);
+    tr->status = NG_OK;
+    tr->iterations = 0;
+    tr->collapsed = 0;
+    tr->patch = r->tri;
+    if (q->surf->config.model == NG_MODEL_FLAT)
     {
-        q->best = q->trial;
-        q->best_d = q->trial.collapsed ? q->radius : q->trial.distance;
+        double d[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            d[i] = p[i] - (r->corner[0][i] + s[0]*(r->corner[1][i] - r->corner[0][i])
+                           + s[1]*(r->corner[2][i] - r->corner[1][i]));
+        }
+        tr->distance = ng_norm(d);
+    }
+    else
+    {
+        double roundoff, tol = patch_tolerance(r, p, q->cfg->step_tol, &roundoff);
+        newton_on_patch(q->surf, r->tri, p, q->cfg, roundoff, tol, s, tr);
+        tr->distance = sqrt(dist2_at(q->surf, r->tri, s, p));
+    }
+    tr->eta = s[0];
+    tr->zeta = s[1];
+    ++q->tested;
+    if (beats(tr, q->radius, q->have, &q->best))
+    {
+        q->best = *tr;
+        q->best_d = tr->collapsed ? q->radius : tr->distance;
         q->have = 1;
     }
 }
 
+/* Whether a squared lower bound b2 (-1: separated) leaves the patch able
+ * to beat the best so far, to the round-off of the coordinates. */
+static int may_beat(const search_state *q, double b2)
+{
+    double d = q->best_d + q->slack;
+    return b2 >= 0 && b2 <= d*d;
+}
+
 /* The paper's search: every patch whose box and separating axes come
- * within the radius (ng_patch_may_touch), the warm patch excepted. */
-static void search_brute_force(search_state *q, ng_index warm_patch)
+ * within the radius, projected on unless its lower bound exceeds the best
+ * distance so far. */
+static void search_brute_force(search_state *q)
 {
     const ng_surface *surf = q->surf;
     for (size_t t = 0; t < surf->n_tris; ++t)
     {
-        if ((ng_index)t == warm_patch || !ng_patch_may_touch(surf, (ng_index)t, q->p, q->radius))
+        const ng_patch_rec *r = &surf->recs[surf->slot[t]];
+        if (may_beat(q, ng_patch_bound2(r, q->p, q->best_d)))
         {
-            continue;
+            project_candidate(q, r);
         }
-        try_patch(q, (ng_index)t);
     }
 }
 
-/* The BVH search: depth-first, nearer child first, nodes and patches
- * pruned by the best distance so far, the warm patch excepted. */
-static void search_bvh(search_state *q, ng_index warm_patch)
+/*
+ * Rejection before Newton, on the candidates of one leaf: each one's lower
+ * bound (ng_patch_bound2), nearest bound first, each projected on unless its
+ * bound has come to exceed the best distance so far.
+ */
+static void search_leaf(search_state *q, int32_t ref)
+{
+    const ng_patch_rec *r = q->surf->recs + NG_LEAF_FIRST(ref);
+    int idx[8];
+    double bound2[8], d = q->best_d + q->slack;
+    int n = ng_leaf_candidates(q->surf, ref, q->p, q->best_d, d*d, idx, bound2);
+    for (int k = 0; k < n; ++k)
+    {
+        if (may_beat(q, bound2[k]))
+        {
+            project_candidate(q, &r[idx[k]]);
+        }
+    }
+}
+
+/* The BVH search: depth-first, nearer child first; each reference is pushed
+ * with its box's squared distance, computed once, and dropped when popped
+ * if the best distance so far has shrunk below it. */
+static void search_bvh(search_state *q)
 {
     const ng_surface *surf = q->surf;
-    const double *p = q->p;
-    size_t stack[NG_STACK_DEPTH], depth = 0;
-    stack[depth++] = 0;
+    double pl[3];
+    ng_to_local(surf, q->p, pl);
+    int32_t ref_stack[NG_STACK_DEPTH];
+    double d2_stack[NG_STACK_DEPTH];
+    size_t depth = 0;
+    ref_stack[0] = surf->root;
+    d2_stack[0] = ng_box_dist2(surf->root_lo, surf->root_hi, q->p);
+    depth = 1;
     while (depth)
     {
-        const ng_bvh_node *node = &surf->nodes[stack[--depth]];
-        if (ng_box_dist2(node->lo, node->hi, p) > q->best_d*q->best_d)
+        --depth;
+        if (d2_stack[depth] > q->best_d*q->best_d)
         {
             continue;
         }
-        if (node->count == 0)
+        int32_t ref = ref_stack[depth];
+        if (ref < 0)
         {
-            const ng_bvh_node *a = &surf->nodes[node->first];
-            const ng_bvh_node *b = a + 1;
-            int near_first = ng_box_dist2(a->lo, a->hi, p) <= ng_box_dist2(b->lo, b->hi, p);
-            stack[depth++] = (size_t)node->first + (near_first ? 1 : 0);
-            stack[depth++] = (size_t)node->first + (near_first ? 0 : 1);
+            search_leaf(q, ref);
             continue;
         }
-        for (ng_index j = node->first; j < node->first + node->count; ++j)
+        const ng_bvh_node *node = &surf->nodes[ref];
+        double da = ng_node_dist2(node, 0, pl), db = ng_node_dist2(node, 1, pl);
+        int near = da <= db ? 0 : 1;
+        double dn = near ? db : da, df = near ? da : db;
+        double best2 = q->best_d*q->best_d;
+        if (df <= best2)
         {
-            ng_index t = surf->order[j];
-            if (t == warm_patch || !ng_patch_may_touch(surf, t, p, q->best_d))
-            {
-                continue;
-            }
-            try_patch(q, t);
+            ref_stack[depth] = node->child[1 - near];
+            d2_stack[depth++] = df;
         }
+        if (dn <= best2)
+        {
+            ref_stack[depth] = node->child[near];
+            d2_stack[depth++] = dn;
+        }
+    }
+}
+
+/* An upper bound on the distance from p to patch t: that of the patch's
+ * point at the flat triangle's closest point (Newton on t only descends
+ * from there), widened by the slack. */
+static double upper_bound(const search_state *q, ng_index t)
+{
+    const ng_patch_rec *r = &q->surf->recs[q->surf->slot[t]];
+    double s[2];
+    flat_closest(r->corner[0], r->corner[1], r->corner[2], q->p, s);
+    return sqrt(dist2_at(q->surf, t, s, q->p)) + q->slack;
+}
+
+static void search(search_state *q)
+{
+    if (q->cfg->search == NG_SEARCH_BRUTE_FORCE)
+    {
+        search_brute_force(q);
+    }
+    else
+    {
+        search_bvh(q);
     }
 }
 
@@ -604,32 +689,42 @@ ng_status ng_project_point(const ng_surface *surf, const double p[3], double rad
     q.have = 0;
     q.tested = 0;
     q.best_d = radius;
+    q.slack = 16*DBL_EPSILON*(fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2])) + surf->coord);
 
+    /* A warm patch prunes the search from the start by its upper bound (it
+     * is then found again in the search, at a distance within the bound);
+     * should the answer be a collapsed patch, or none, farther candidates
+     * pruned by that bound could have won: the search runs again from the
+     * radius. */
+    int done = 0;
     if (warm_patch >= 0 && (size_t)warm_patch < surf->n_tris)
     {
-        try_patch(&q, warm_patch);
+        double ub = upper_bound(&q, warm_patch);
+        if (ub < radius)
+        {
+            q.best_d = ub;
+            search(&q);
+            done = q.have && !q.best.collapsed;
+            q.have = done;
+            q.best_d = done ? q.best_d : radius;
+        }
     }
-    else
+    if (!done)
     {
-        warm_patch = -1;
+        search(&q);
     }
-
-    if (cfg->search == NG_SEARCH_BRUTE_FORCE)
-    {
-        search_brute_force(&q, warm_patch);
-    }
-    else
-    {
-        search_bvh(&q, warm_patch);
-    }
-
     if (!q.have)
     {
         not_found(p, radius, NG_NOT_FOUND, out);
         out->patches_tested = q.tested;
         return NG_NOT_FOUND;
     }
-    *out = q.best;
+    double s[2] = {q.best.eta, q.best.zeta}, roundoff;
+    const ng_patch_rec *r = &surf->recs[surf->slot[q.best.patch]];
+    finish(surf, q.best.patch, s, p, patch_tolerance(r, p, cfg->step_tol, &roundoff), out);
+    out->status = q.best.status;
+    out->iterations = q.best.iterations;
+    out->collapsed = q.best.collapsed;
     out->patches_tested = q.tested;
     return out->status;
 }

@@ -58,7 +58,8 @@ void ng_surface_destroy(ng_surface *s)
     free(s->boxes);
     free(s->size);
     free(s->nodes);
-    free(s->order);
+    free(s->recs);
+    free(s->slot);
     free(s);
 }
 
@@ -711,10 +712,11 @@ size_t ng_surface_bytes(const ng_surface *s)
     size_t nt = s->n_tris, np = s->n_points, ne = s->n_edges;
     return sizeof *s
         + np*(3*sizeof(double) + 1)
-        + nt*(3*sizeof(ng_index)*3 + (9 + s->coeff_stride + 3 + 6 + 1)*sizeof(double))
+        + nt*(3*sizeof(ng_index)*3 + (9 + s->coeff_stride + 3 + 1)*sizeof(double)
+              + sizeof(ng_patch_rec) + sizeof(ng_index))
         + ne*(1 + 3*sizeof(double))
         + (s->net ? nt*30*sizeof(double) + ne*6*sizeof(double) : 0)
-        + s->n_nodes*sizeof(ng_bvh_node) + nt*sizeof(ng_index);
+        + s->n_nodes*sizeof(ng_bvh_node);
 }
 
 void ng_surface_triangle(const ng_surface *s, ng_index t, ng_index idx[3])

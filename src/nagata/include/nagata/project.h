@@ -13,8 +13,11 @@
  * near focal points), started from the flat projection; a step leaving the
  * triangle is clipped and the search continues along the edge and vertex
  * (bound-constrained active set).  Candidates are visited nearest box first
- * and pruned once their box is farther than the best point found, so the
- * minimum over candidates wins and far patches cost nothing.
+ * and pruned once a lower bound of their distance (their box, and the slabs
+ * of their control net along the flat triangle's normal and edge normals)
+ * is farther than the best point found, so the minimum over candidates
+ * wins, far patches cost nothing and only the winner's normal and gap are
+ * evaluated.
  */
 #ifndef NAGATA_PROJECT_H
 #define NAGATA_PROJECT_H
