@@ -3,9 +3,10 @@
  * patch records a query reads, and the candidate test and lower bound shared
  * with the brute-force reference.
  *
- * Build: top-down, split at the median of the box centres along the longest
- * axis of their extent (quickselect, so O(n log n) overall), leaves of at
- * most NG_LEAF_SIZE patches.  Stored compactly: each
+ * Build: top-down; a node is split by the binned surface-area heuristic
+ * over its box centres (split_sah), by the median along the longest axis of
+ * their extent where that finds no split (quickselect), into leaves of at
+ * most NG_LEAF_SIZE patches; O(n log n) overall.  Stored compactly: each
  * inner node holds both children's boxes (one cache line, single precision
  * in a frame local to the surface, rounded outward), so a query tests both
  * children from the parent it has already read; the patch records follow
@@ -80,7 +81,126 @@ static void node_bounds(const ng_surface *s, const ng_index *order, build_node *
     }
 }
 
-/* Top-down median splits of order[] into build nodes (children of an inner
+#define NG_SAH_BINS 16
+
+static double half_area(const double lo[3], const double hi[3])
+{
+    double dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+    return dx*dy + dy*dz + dz*dx;
+}
+
+static void grow(double lo[3], double hi[3], const double *box)
+{
+    for (int i = 0; i < 3; ++i)
+    {
+        lo[i] = box[i] < lo[i] ? box[i] : lo[i];
+        hi[i] = box[3 + i] > hi[i] ? box[3 + i] : hi[i];
+    }
+}
+
+static int bin_of(double c, double clo, double scale)
+{
+    int b = (int)((c - clo)*scale);
+    return b < 0 ? 0 : (b >= NG_SAH_BINS ? NG_SAH_BINS - 1 : b);
+}
+
+/*
+ * Binned surface-area heuristic (Wald 2007): the centres' extent along each
+ * axis in NG_SAH_BINS bins, each with its count and box; a split between
+ * bins costs area(left) n_left + area(right) n_right (the expected number of
+ * patches tested by a query that reaches the node, up to a common factor);
+ * the cheapest over the axes is taken, and order[] partitioned by it.
+ * Returns the count on the left, 0 when no split separates the centres.
+ */
+static size_t split_sah(const ng_surface *s, ng_index *idx, size_t n,
+                        const double clo[3], const double chi[3])
+{
+    double best = HUGE_VAL, scale[3];
+    int best_axis = -1, best_bin = 0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        double ext = chi[axis] - clo[axis];
+        scale[axis] = ext > 0 ? NG_SAH_BINS/ext : 0;
+        if (!(ext > 0))
+        {
+            continue;
+        }
+        size_t count[NG_SAH_BINS] = {0};
+        double lo[NG_SAH_BINS][3], hi[NG_SAH_BINS][3];
+        for (int b = 0; b < NG_SAH_BINS; ++b)
+        {
+            for (int i = 0; i < 3; ++i)
+            {
+                lo[b][i] = HUGE_VAL;
+                hi[b][i] = -HUGE_VAL;
+            }
+        }
+        for (size_t j = 0; j < n; ++j)
+        {
+            int b = bin_of(centre(s, idx[j], axis), clo[axis], scale[axis]);
+            ++count[b];
+            grow(lo[b], hi[b], s->boxes + 6*idx[j]);
+        }
+        /* right sweep: the cost of the right sides */
+        double right_cost[NG_SAH_BINS];
+        double rlo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, rhi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+        size_t rn = 0;
+        for (int b = NG_SAH_BINS - 1; b > 0; --b)
+        {
+            double box[6] = {lo[b][0], lo[b][1], lo[b][2], hi[b][0], hi[b][1], hi[b][2]};
+            if (count[b])
+            {
+                grow(rlo, rhi, box);
+            }
+            rn += count[b];
+            right_cost[b] = rn ? half_area(rlo, rhi)*(double)rn : 0;
+        }
+        double llo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, lhi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+        size_t ln = 0;
+        for (int b = 0; b < NG_SAH_BINS - 1; ++b)
+        {
+            double box[6] = {lo[b][0], lo[b][1], lo[b][2], hi[b][0], hi[b][1], hi[b][2]};
+            if (count[b])
+            {
+                grow(llo, lhi, box);
+            }
+            ln += count[b];
+            if (ln == 0 || ln == n)
+            {
+                continue;
+            }
+            double cost = half_area(llo, lhi)*(double)ln + right_cost[b + 1];
+            if (cost < best)
+            {
+                best = cost;
+                best_axis = axis;
+                best_bin = b;
+            }
+        }
+    }
+    if (best_axis < 0)
+    {
+        return 0;
+    }
+    size_t i = 0, j = n;
+    while (i < j)
+    {
+        if (bin_of(centre(s, idx[i], best_axis), clo[best_axis], scale[best_axis]) <= best_bin)
+        {
+            ++i;
+        }
+        else
+        {
+            ng_index tmp = idx[i];
+            idx[i] = idx[--j];
+            idx[j] = tmp;
+        }
+    }
+    return i;
+}
+
+/* Top-down splits of order[] into build nodes (binned SAH, the median
+ * where it finds no split or the tree is deep) (children of an inner
  * node at first, first + 1; count 0 marks an inner node); returns the count
  * of nodes. */
 static size_t split_nodes(const ng_surface *s, ng_index *order, build_node *nodes,
@@ -118,8 +238,16 @@ static size_t split_nodes(const ng_surface *s, ng_index *order, build_node *node
                 axis = i;
             }
         }
-        size_t n = (size_t)node->count, half = n/2;
-        quickselect(s, order + node->first, n, half, axis);
+        size_t n = (size_t)node->count, half = 0;
+        if (depth < NG_STACK_DEPTH/2)
+        {
+            half = split_sah(s, order + node->first, n, clo, chi);
+        }
+        if (half == 0 || half == n)
+        {
+            half = n/2;
+            quickselect(s, order + node->first, n, half, axis);
+        }
 
         if (n_nodes + 2 > cap || depth + 2 > NG_STACK_DEPTH)
         {
