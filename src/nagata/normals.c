@@ -407,12 +407,22 @@ static int least_squares(double *A, double *b, int m, int n, double *x)
         {
             vv += A[i*n + k]*A[i*n + k];
         }
-        for (int j = k + 1; j < n; ++j)
+        /* the reflection of the columns right of k, row by row: each
+         * column's sums in the same order as column by column, but the
+         * columns independent in the inner loop (no chain of additions) */
+        double g[NG_JET_MAX_TERMS];
+        for (int j = k + 1; j < n; ++j) g[j] = 0;
+        for (int i = k; i < m; ++i)
         {
-            double f = 0;
-            for (int i = k; i < m; ++i) f += A[i*n + k]*A[i*n + j];
-            f *= 2/vv;
-            for (int i = k; i < m; ++i) A[i*n + j] -= f*A[i*n + k];
+            const double a = A[i*n + k], *row = A + i*n;
+            for (int j = k + 1; j < n; ++j) g[j] += a*row[j];
+        }
+        for (int j = k + 1; j < n; ++j) g[j] *= 2/vv;
+        for (int i = k; i < m; ++i)
+        {
+            const double a = A[i*n + k];
+            double *row = A + i*n;
+            for (int j = k + 1; j < n; ++j) row[j] -= g[j]*a;
         }
         double f = 0;
         for (int i = k; i < m; ++i) f += A[i*n + k]*b[i];
