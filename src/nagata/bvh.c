@@ -13,6 +13,7 @@
  * the leaf order, so a leaf's patches are contiguous.  The hierarchy stores
  * no radius: a query pads by its own radius.
  */
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -355,6 +356,58 @@ static ng_status compact(ng_surface *s, const build_node *b, ng_index *inner_of)
 }
 
 /*
+ * A bound on the distance of patch t from its flat triangle.  The Nagata
+ * patch is x = y - (c1 b1 b2 + c2 b2 b3 + c3 b1 b3), y the flat triangle's
+ * point at the same barycentrics (b1, b2, b3) = (1 - eta, eta - zeta, zeta):
+ * each product is at most 1/4 and their sum at most 1/3, so |x - y| <=
+ * min(max|c_k|/3, sum|c_k|/4).  A Bezier net (the arc model's cubic) with
+ * points P_i holds x = sum B_i P_i and y = sum B_i Q_i with Q_i the flat
+ * triangle's points at the same places of the net (linear precision), so
+ * |x - y| <= max |P_i - Q_i|.  Widened by 1e-12 of itself against the
+ * round-off of the bound.
+ */
+static double deviation(const ng_surface *s, ng_index t, double cp[10][3], int n_cp)
+{
+    double dev = 0;
+    if (n_cp == 10)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            const double *a = cp[k], *b = cp[(k + 1)%3];
+            for (int j = 0; j < 2; ++j)
+            {
+                double w = (j + 1)/3.0, q[3], d[3];
+                for (int i = 0; i < 3; ++i)
+                {
+                    q[i] = a[i] + w*(b[i] - a[i]);
+                }
+                ng_sub(cp[3 + 2*k + j], q, d);
+                dev = fmax(dev, ng_norm(d));
+            }
+        }
+        double g[3], d[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            g[i] = (cp[0][i] + cp[1][i] + cp[2][i])/3;
+        }
+        ng_sub(cp[9], g, d);
+        dev = fmax(dev, ng_norm(d));
+    }
+    else
+    {
+        double cmax = 0, csum = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+            double c = ng_norm(s->edge_c + 3*s->tri_edges[3*t + k]);
+            cmax = fmax(cmax, c);
+            csum += c;
+        }
+        dev = fmin(cmax/3, csum/4);
+    }
+    return dev*(1 + 1e-12);
+}
+
+/*
  * The record of patch t: its box, and the separating axes of the paper's
  * test between the control net's convex hull, which contains the patch, and
  * a ball: the flat triangle's normal and its three in-plane edge normals (the
@@ -401,6 +454,16 @@ static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
         }
     }
     r->size = s->size[t];
+    r->deviation = deviation(s, t, cp, n_cp);
+    /* the flat closest point's barycentrics divide by the area: their
+     * round-off moves the point along the triangle by about eps (coordinate
+     * magnitude) size^2/(2 area), which a sliver turns large */
+    double ab[3], ac[3], nn[3];
+    ng_sub(r->corner[1], r->corner[0], ab);
+    ng_sub(r->corner[2], r->corner[0], ac);
+    ng_cross(ab, ac, nn);
+    double area2 = ng_norm(nn);
+    r->flat_error = area2 > 0 ? 64*DBL_EPSILON*r->size*r->size/area2 : HUGE_VAL;
 }
 
 ng_status ng_bvh_build(ng_surface *s)

@@ -44,7 +44,9 @@ typedef struct ng_bvh_node
  * triangle's normal, then its three in-plane edge normals) with the
  * control net's interval along each; the flat triangle's corners (the
  * start of Newton), the largest magnitude of their coordinates and the
- * patch size (of the Newton tolerance); and the triangle it belongs to. */
+ * patch size (of the Newton tolerance); the patch's largest distance from
+ * its flat triangle and the relative error of the flat closest point (the
+ * bound before Newton); and the triangle it belongs to. */
 typedef struct ng_patch_rec
 {
     double lo[3], hi[3];
@@ -53,6 +55,8 @@ typedef struct ng_patch_rec
     double corner[3][3];
     double coord;
     double size;
+    double deviation;
+    double flat_error;
     ng_index tri;
 } ng_patch_rec;
 

@@ -523,6 +523,25 @@ static void project_candidate(search_state *q, const ng_patch_rec *r)
     tr->iterations = 0;
     tr->collapsed = 0;
     tr->patch = r->tri;
+    if (q->surf->config.model != NG_MODEL_FLAT && r->deviation > 0)
+    {
+        /* the patch is within r->deviation of its flat triangle: no nearer
+         * to p than the flat distance less that, and less the flat closest
+         * point's own error */
+        double d[3], x[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            x[i] = r->corner[0][i] + s[0]*(r->corner[1][i] - r->corner[0][i])
+                 + s[1]*(r->corner[2][i] - r->corner[1][i]);
+        }
+        ng_sub(p, x, d);
+        double scale = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
+        double error = r->flat_error*(fmax(scale, r->coord) + r->size);
+        if (ng_norm(d) - r->deviation - error > q->best_d + q->slack)
+        {
+            return;
+        }
+    }
     if (q->surf->config.model == NG_MODEL_FLAT)
     {
         double d[3];

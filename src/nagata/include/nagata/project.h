@@ -13,8 +13,9 @@
  * near focal points), started from the flat projection; a step leaving the
  * triangle is clipped and the search continues along the edge and vertex
  * (bound-constrained active set).  Candidates are visited nearest box first
- * and pruned once a lower bound of their distance (their box, and the slabs
- * of their control net along the flat triangle's normal and edge normals)
+ * and pruned once a lower bound of their distance (their box, the slabs of
+ * their control net along the flat triangle's normal and edge normals, and
+ * the flat triangle's distance less the patch's largest deviation from it)
  * is farther than the best point found, so the minimum over candidates
  * wins, far patches cost nothing and only the winner's normal and gap are
  * evaluated.
