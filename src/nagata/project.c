@@ -509,10 +509,29 @@ typedef struct search_state
     double best_d, slack;
 } search_state;
 
-/* Project on the patch of record r: from the flat triangle's closest point,
+/* The distance from p to the flat triangle's point s of record r, the point
+ * evaluated as the flat patch's polynomial is, c00 + eta c10 + zeta c01
+ * (c10 = x10 - x00, c01 = x11 - x10). */
+static double flat_distance(const ng_patch_rec *r, const double p[3], const double s[2])
+{
+    double d[3];
+    for (int i = 0; i < 3; ++i)
+    {
+        d[i] = p[i] - (r->corner[0][i] + s[0]*(r->corner[1][i] - r->corner[0][i])
+                       + s[1]*(r->corner[2][i] - r->corner[1][i]));
+    }
+    return ng_norm(d);
+}
+
+/*
+ * Project on the patch of record r: from the flat triangle's closest point,
  * Newton on a curved patch, nothing more on a flat one (the flat point is
- * exact: its distance is taken as the flat patch's polynomial, c00 + eta
- * c10 + zeta c01, would give it); keep it when it beats the best so far. */
+ * exact); keep it when it beats the best so far.  Before Newton, a second
+ * lower bound: the patch lies within r->deviation of its flat triangle, so
+ * it is no nearer to p than the flat distance less that, and less the flat
+ * closest point's own round-off (r->flat_error relative to the coordinates'
+ * magnitude): a patch it puts beyond the best so far is not projected on.
+ */
 static void project_candidate(search_state *q, const ng_patch_rec *r)
 {
     const double *p = q->p;
@@ -523,37 +542,21 @@ static void project_candidate(search_state *q, const ng_patch_rec *r)
     tr->iterations = 0;
     tr->collapsed = 0;
     tr->patch = r->tri;
-    if (q->surf->config.model != NG_MODEL_FLAT && r->deviation > 0)
-    {
-        /* the patch is within r->deviation of its flat triangle: no nearer
-         * to p than the flat distance less that, and less the flat closest
-         * point's own error */
-        double d[3], x[3];
-        for (int i = 0; i < 3; ++i)
-        {
-            x[i] = r->corner[0][i] + s[0]*(r->corner[1][i] - r->corner[0][i])
-                 + s[1]*(r->corner[2][i] - r->corner[1][i]);
-        }
-        ng_sub(p, x, d);
-        double scale = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
-        double error = r->flat_error*(fmax(scale, r->coord) + r->size);
-        if (ng_norm(d) - r->deviation - error > q->best_d + q->slack)
-        {
-            return;
-        }
-    }
     if (q->surf->config.model == NG_MODEL_FLAT)
     {
-        double d[3];
-        for (int i = 0; i < 3; ++i)
-        {
-            d[i] = p[i] - (r->corner[0][i] + s[0]*(r->corner[1][i] - r->corner[0][i])
-                           + s[1]*(r->corner[2][i] - r->corner[1][i]));
-        }
-        tr->distance = ng_norm(d);
+        tr->distance = flat_distance(r, p, s);
     }
     else
     {
+        if (r->deviation > 0)
+        {
+            double scale = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
+            double error = r->flat_error*(fmax(scale, r->coord) + r->size);
+            if (flat_distance(r, p, s) - r->deviation - error > q->best_d + q->slack)
+            {
+                return;
+            }
+        }
         double roundoff, tol = patch_tolerance(r, p, q->cfg->step_tol, &roundoff);
         newton_on_patch(q->surf, r->tri, p, q->cfg, roundoff, tol, s, tr);
         tr->distance = sqrt(dist2_at(q->surf, r->tri, s, p));
