@@ -278,44 +278,123 @@ static float outward(double x, double pad, int dir)
     return nextafterf(f, dir < 0 ? -HUGE_VALF : HUGE_VALF);
 }
 
+/* The outward rounding of the hierarchy's boxes and tests (with a float
+ * step): 1e-7 of the surface's extent. */
+static double local_pad(const ng_surface *s)
+{
+    return 1e-7*s->extent;
+}
+
+/* The children of the wide node over inner build node i: its two
+ * children, then, while fewer than NG_WIDTH, the inner child of largest box
+ * area replaced by its own two children; returns their count. */
+static int wide_children(const build_node *b, size_t i, size_t kids[NG_WIDTH])
+{
+    int n = 2;
+    kids[0] = (size_t)b[i].first;
+    kids[1] = (size_t)b[i].first + 1;
+    while (n < NG_WIDTH)
+    {
+        int pick = -1;
+        double area = -1;
+        for (int c = 0; c < n; ++c)
+        {
+            const build_node *k = &b[kids[c]];
+            if (k->count == 0 && half_area(k->lo, k->hi) > area)
+            {
+                pick = c;
+                area = half_area(k->lo, k->hi);
+            }
+        }
+        if (pick < 0)
+        {
+            break;
+        }
+        size_t k = kids[pick];
+        kids[pick] = (size_t)b[k].first;
+        kids[n++] = (size_t)b[k].first + 1;
+    }
+    return n;
+}
+
+/* Fill the wide node over build node i: its children's boxes rounded
+ * outward into the local frame, their references (inner ones numbered by
+ * inner_of), empty slots beyond; the inner children are pushed on stack. */
+static void fill_node(const ng_surface *s, const build_node *b, size_t i,
+                      const ng_index *inner_of, double pad, ng_bvh_node *node,
+                      size_t *stack, size_t *depth)
+{
+    size_t kids[NG_WIDTH];
+    int n = wide_children(b, i, kids);
+    memset(node, 0, sizeof *node);
+    for (int c = 0; c < NG_WIDTH; ++c)
+    {
+        for (int a = 0; a < 3; ++a)
+        {
+            node->lo[a][c] = HUGE_VALF;
+            node->hi[a][c] = -HUGE_VALF;
+        }
+    }
+    for (int c = 0; c < n; ++c)
+    {
+        const build_node *k = &b[kids[c]];
+        for (int a = 0; a < 3; ++a)
+        {
+            node->lo[a][c] = outward(k->lo[a] - s->origin[a], pad, -1);
+            node->hi[a][c] = outward(k->hi[a] - s->origin[a], pad, 1);
+        }
+        if (k->count == 0)
+        {
+            node->child[c] = inner_of[kids[c]];
+            stack[(*depth)++] = kids[c];
+        }
+        else
+        {
+            node->child[c] = NG_LEAF_REF(k->first, k->count);
+        }
+    }
+}
+
 /*
- * The compact hierarchy from the build nodes: inner nodes in depth-first
- * (pre-)order, each holding its children's boxes in single precision in the
- * frame of the surface's box centre (rounded outward by a step and by 1e-7
- * of the surface's extent, so a single-precision box holds the double one
- * and a query's own rounding of p - origin cannot prune a patch the
- * brute-force test keeps); leaves as references into the records.
+ * The compact hierarchy from the binary build nodes: NG_WIDTH-wide inner
+ * nodes (each binary node's two children expanded, largest box first, until
+ * there are NG_WIDTH: half the levels, so half the dependent loads of a
+ * query) in depth-first (pre-)order, each holding its children's boxes in
+ * single precision in the frame of the surface's box centre (rounded
+ * outward by a step and by 1e-7 of the surface's extent, so a
+ * single-precision box holds the double one and a query's own rounding of
+ * p - origin cannot prune a patch the brute-force test keeps); leaves as
+ * references into the records.
  */
 static ng_status compact(ng_surface *s, const build_node *b, ng_index *inner_of)
 {
-    double extent = 0;
     for (int i = 0; i < 3; ++i)
     {
         s->root_lo[i] = b[0].lo[i];
         s->root_hi[i] = b[0].hi[i];
         s->origin[i] = 0.5*(b[0].lo[i] + b[0].hi[i]);
-        extent = fmax(extent, b[0].hi[i] - b[0].lo[i]);
+        s->extent = fmax(s->extent, b[0].hi[i] - b[0].lo[i]);
     }
-    double pad = 1e-7*extent;
+    double pad = local_pad(s);
     if (b[0].count != 0)
     {
         s->root = NG_LEAF_REF(b[0].first, b[0].count);
         s->n_nodes = 0;
         return NG_OK;
     }
-    /* number the inner nodes depth first */
-    size_t stack[NG_STACK_DEPTH], depth = 0, n = 0;
+    /* number the wide nodes depth first */
+    size_t stack[NG_QUERY_STACK], depth = 0, n = 0;
     stack[depth++] = 0;
     while (depth)
     {
-        size_t i = stack[--depth];
+        size_t i = stack[--depth], kids[NG_WIDTH];
         inner_of[i] = (ng_index)n++;
-        for (int c = 1; c >= 0; --c)
+        int nk = wide_children(b, i, kids);
+        for (int c = nk - 1; c >= 0; --c)
         {
-            size_t k = (size_t)b[i].first + (size_t)c;
-            if (b[k].count == 0)
+            if (b[kids[c]].count == 0)
             {
-                stack[depth++] = k;
+                stack[depth++] = kids[c];
             }
         }
     }
@@ -331,26 +410,7 @@ static ng_status compact(ng_surface *s, const build_node *b, ng_index *inner_of)
     while (depth)
     {
         size_t i = stack[--depth];
-        ng_bvh_node *node = &s->nodes[inner_of[i]];
-        memset(node, 0, sizeof *node);
-        for (int c = 0; c < 2; ++c)
-        {
-            const build_node *k = &b[b[i].first + c];
-            for (int a = 0; a < 3; ++a)
-            {
-                node->lo[c][a] = outward(k->lo[a] - s->origin[a], pad, -1);
-                node->hi[c][a] = outward(k->hi[a] - s->origin[a], pad, 1);
-            }
-            if (k->count == 0)
-            {
-                node->child[c] = inner_of[b[i].first + c];
-                stack[depth++] = (size_t)b[i].first + (size_t)c;
-            }
-            else
-            {
-                node->child[c] = NG_LEAF_REF(k->first, k->count);
-            }
-        }
+        fill_node(s, b, i, inner_of, pad, &s->nodes[inner_of[i]], stack, &depth);
     }
     return NG_OK;
 }
@@ -408,40 +468,66 @@ static double deviation(const ng_surface *s, ng_index t, double cp[10][3], int n
 }
 
 /*
- * The record of patch t: its box, and the separating axes of the paper's
- * test between the control net's convex hull, which contains the patch, and
- * a ball: the flat triangle's normal and its three in-plane edge normals (the
- * coordinate axes are the box test), with the hull's interval
- * [min cp.a, max cp.a] along each.
+ * The test data of patch t: its box, and the separating axes of the
+ * paper's test between the control net's convex hull, which contains the
+ * patch, and a ball: the flat triangle's normal and its three in-plane edge
+ * normals (the coordinate axes are the box test), with the hull's interval
+ * [min cp.a, max cp.a] along each.  In the local frame, in single
+ * precision: each axis is rounded first, and the interval is that of the
+ * rounded axis (computed in double, then rounded outward), so the test on
+ * the stored axis is exact but for the query's own rounding.
  */
-static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
+static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test *r)
 {
-    memcpy(r->lo, s->boxes + 6*t, sizeof r->lo);
-    memcpy(r->hi, s->boxes + 6*t + 3, sizeof r->hi);
-    r->tri = t;
     double cp[10][3];
     int n_cp = ng_patch_net(s, t, cp);
-    const double *n = s->flat_normal + 3*t;
-    memcpy(r->axis[0], n, sizeof r->axis[0]);
+    for (int i = 0; i < 3; ++i)
+    {
+        r->lo[i] = outward(s->boxes[6*t + i] - s->origin[i], pad, -1);
+        r->hi[i] = outward(s->boxes[6*t + 3 + i] - s->origin[i], pad, 1);
+    }
+    r->lo[3] = -HUGE_VALF;
+    r->hi[3] = HUGE_VALF;
+    for (int k = 0; k < n_cp; ++k)
+    {
+        ng_to_local(s, cp[k], cp[k]);
+    }
+    double axis[4][3];
+    memcpy(axis[0], s->flat_normal + 3*t, sizeof axis[0]);
     for (int k = 0; k < 3; ++k)
     {
         double e[3];
         ng_sub(cp[(k + 1)%3], cp[k], e);
-        ng_cross(e, n, r->axis[1 + k]);
-        ng_normalise(r->axis[1 + k]);
+        ng_cross(e, axis[0], axis[1 + k]);
+        ng_normalise(axis[1 + k]);
     }
     for (int a = 0; a < 4; ++a)
     {
+        double rounded[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            r->axis[i][a] = (float)axis[a][i];
+            rounded[i] = r->axis[i][a];
+        }
         double lo = HUGE_VAL, hi = -HUGE_VAL;
         for (int k = 0; k < n_cp; ++k)
         {
-            double x = ng_dot(cp[k], r->axis[a]);
+            double x = ng_dot(cp[k], rounded);
             lo = x < lo ? x : lo;
             hi = x > hi ? x : hi;
         }
-        r->axis_lo[a] = lo;
-        r->axis_hi[a] = hi;
+        r->axis_lo[a] = outward(lo, pad, -1);
+        r->axis_hi[a] = outward(hi, pad, 1);
     }
+}
+
+/* The record of patch t: its corners and the figures of the Newton
+ * tolerance and of the bound before Newton. */
+static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
+{
+    r->tri = t;
+    double cp[10][3];
+    int n_cp = ng_patch_net(s, t, cp);
     const ng_index *v = s->tris + 3*t;
     r->coord = 0;
     for (int k = 0; k < 3; ++k)
@@ -477,9 +563,10 @@ ng_status ng_bvh_build(ng_surface *s)
     ng_index *order = malloc(nt*sizeof *order);
     build_node *b = malloc(cap*sizeof *b);
     ng_index *inner_of = malloc(cap*sizeof *inner_of);
+    s->tests = malloc(nt*sizeof *s->tests);
     s->recs = malloc(nt*sizeof *s->recs);
     s->slot = malloc(nt*sizeof *s->slot);
-    if (!order || !b || !inner_of || !s->recs || !s->slot)
+    if (!order || !b || !inner_of || !s->tests || !s->recs || !s->slot)
     {
         free(order);
         free(b);
@@ -499,8 +586,10 @@ ng_status ng_bvh_build(ng_surface *s)
         free(inner_of);
         return st;
     }
+    double pad = local_pad(s);
     for (size_t j = 0; j < nt; ++j)
     {
+        fill_test(s, order[j], pad, &s->tests[j]);
         fill_rec(s, order[j], &s->recs[j]);
         s->slot[order[j]] = (ng_index)j;
         s->coord = fmax(s->coord, s->recs[j].coord);
@@ -514,62 +603,106 @@ ng_status ng_bvh_build(ng_surface *s)
 }
 
 /*
- * The paper's test and a lower bound on the distance from p to the patch.
- * The test: the axis-aligned box of the patch (its control net) within
- * radius of p, then the separating-axis theorem between the control net's
- * hull and the ball B(p, radius) on the record's precomputed axes: the ball
- * projects onto an axis a inside p.a -+ radius.  The bound: the hull lies in
- * its box and, for each edge axis e, in the intersection of its slabs along
- * the normal n and along e, which are orthogonal, so the distance to the
- * hull is at least the box distance and sqrt(s_n^2 + s_e^2), s_a the
- * distance of p.a from the hull's interval along a.  Returns the squared
- * bound, or -1 when the test separates the patch from the ball.
+ * The paper's test and a lower bound on the distance from p (q in the
+ * local frame) to the patch.  The test: the axis-aligned box of the patch
+ * (its control net) within radius of p, then the separating-axis theorem
+ * between the control net's hull and the ball B(p, radius) on the test's
+ * axes: the ball projects onto an axis a inside p.a -+ radius |a|.  The
+ * bound: the hull lies in its box and, for each edge axis e, in the
+ * intersection of its slabs along the normal n and along e, which are
+ * orthogonal, so the distance to the hull is at least the box distance and
+ * sqrt(s_n^2 + s_e^2), s_a the distance of p.a from the hull's interval
+ * along a.  In single precision, the four axes at once where SSE is
+ * there: the distances are within q->margin of the exact ones, and the
+ * stored axes unit and orthogonal to single precision, so the radius is
+ * widened by the margin and 1e-6 of itself, and the bound narrowed as
+ * much.  Returns the squared bound, or -1 when the test separates the
+ * patch from the ball.
  */
-static double patch_bound2(const ng_patch_rec *r, const double p[3], double radius)
+static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, double radius)
 {
-    double box2 = ng_box_dist2(r->lo, r->hi, p);
-    if (box2 > radius*radius)
+    double reach = ng_reach(q, radius);
+    float reach_f = (float)reach, box2, sep[4];
+    reach_f = reach_f < reach ? nextafterf(reach_f, HUGE_VALF) : reach_f;
+#if defined(__SSE__)
+    __m128 zero = _mm_setzero_ps(), p = _mm_load_ps(q->f);
+    __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(r->lo), p),
+                                     _mm_sub_ps(p, _mm_load_ps(r->hi))), zero);
+    __m128 d2 = _mm_mul_ps(d, d);
+    float lanes[4];
+    _mm_storeu_ps(lanes, d2);
+    box2 = lanes[0] + lanes[1] + lanes[2];
+    if (box2 > reach*reach)
     {
         return -1;
     }
-    double sep[4];
+    __m128 pc = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(q->f[0]), _mm_load_ps(r->axis[0])),
+                                      _mm_mul_ps(_mm_set1_ps(q->f[1]), _mm_load_ps(r->axis[1]))),
+                           _mm_mul_ps(_mm_set1_ps(q->f[2]), _mm_load_ps(r->axis[2])));
+    __m128 s = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(r->axis_lo), pc),
+                                     _mm_sub_ps(pc, _mm_load_ps(r->axis_hi))), zero);
+    if (_mm_movemask_ps(_mm_cmpgt_ps(s, _mm_set1_ps(reach_f))))
+    {
+        return -1;
+    }
+    _mm_storeu_ps(sep, s);
+#else
+    box2 = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+        float below = r->lo[i] - q->f[i], above = q->f[i] - r->hi[i];
+        float d = below > above ? below : above;
+        d = d > 0 ? d : 0;
+        box2 += d*d;
+    }
+    if (box2 > reach*reach)
+    {
+        return -1;
+    }
     for (int a = 0; a < 4; ++a)
     {
-        double pc = ng_dot(p, r->axis[a]), lo = r->axis_lo[a], hi = r->axis_hi[a];
-        if (pc + radius < lo || pc - radius > hi)
+        float pc = q->f[0]*r->axis[0][a] + q->f[1]*r->axis[1][a] + q->f[2]*r->axis[2][a];
+        float below = r->axis_lo[a] - pc, above = pc - r->axis_hi[a];
+        float d = below > above ? below : above;
+        sep[a] = d > 0 ? d : 0;
+        if (sep[a] > reach_f)
         {
             return -1;
         }
-        sep[a] = pc < lo ? lo - pc : (pc > hi ? pc - hi : 0);
     }
-    double e = sep[1] > sep[2] ? sep[1] : sep[2];
+#endif
+    float e = sep[1] > sep[2] ? sep[1] : sep[2];
     e = sep[3] > e ? sep[3] : e;
-    double slab2 = sep[0]*sep[0] + e*e;
-    return slab2 > box2 ? slab2 : box2;
+    double slab2 = ((double)sep[0]*sep[0] + (double)e*e)*(1 - 2e-6);
+    double b = sqrt(slab2 > box2 ? slab2 : box2) - q->margin;
+    return b > 0 ? b*b : 0;
 }
 
-int ng_patch_may_touch(const ng_patch_rec *r, const double p[3], double radius)
+int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius)
 {
-    return patch_bound2(r, p, radius) >= 0;
+    return ng_patch_bound2(s, j, p, radius) >= 0;
 }
 
-double ng_patch_bound2(const ng_patch_rec *r, const double p[3], double radius)
+double ng_patch_bound2(const ng_surface *s, size_t j, const double p[3], double radius)
 {
-    return patch_bound2(r, p, radius);
+    double pl[3];
+    ng_to_local(s, p, pl);
+    ng_local_point q = ng_local_point_of(s, pl);
+    return patch_bound2(&s->tests[j], &q, radius);
 }
 
 /* The candidates of a leaf, nearest lower bound first: the records (offsets
  * from the leaf's first) whose test passes at radius and whose squared
  * bound is at most limit2, in idx[], their bounds in bound2[] (insertion
  * sort of at most 7); returns their count. */
-int ng_leaf_candidates(const ng_surface *s, int32_t ref, const double p[3],
+int ng_leaf_candidates(const ng_surface *s, int32_t ref, const ng_local_point *q,
                        double radius, double limit2, int idx[8], double bound2[8])
 {
-    const ng_patch_rec *r = s->recs + NG_LEAF_FIRST(ref);
+    const ng_patch_test *r = s->tests + NG_LEAF_FIRST(ref);
     int n = 0;
     for (int j = 0; j < NG_LEAF_COUNT(ref); ++j)
     {
-        double b2 = patch_bound2(&r[j], p, radius);
+        double b2 = patch_bound2(&r[j], q, radius);
         if (!(b2 >= 0 && b2 <= limit2))
         {
             continue;
@@ -602,7 +735,7 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
     {
         for (size_t t = 0; t < s->n_tris; ++t)
         {
-            if (ng_patch_may_touch(&s->recs[s->slot[t]], p, radius))
+            if (ng_patch_may_touch(s, s->slot[t], p, radius))
             {
                 if (count < capacity) patches[count] = (ng_index)t;
                 ++count;
@@ -613,7 +746,9 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
 
     double r2 = radius*radius, pl[3];
     ng_to_local(s, p, pl);
-    int32_t stack[NG_STACK_DEPTH];
+    ng_local_point lp = ng_local_point_of(s, pl);
+    double reach = ng_reach(&lp, radius);
+    int32_t stack[NG_QUERY_STACK];
     size_t depth = 0;
     if (ng_box_dist2(s->root_lo, s->root_hi, p) <= r2)
     {
@@ -625,21 +760,23 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
         if (ref >= 0)
         {
             const ng_bvh_node *node = &s->nodes[ref];
-            for (int c = 0; c < 2; ++c)
+            float d2[NG_WIDTH];
+            ng_node_dist2(node, &lp, d2);
+            for (int c = 0; c < NG_WIDTH; ++c)
             {
-                if (ng_node_dist2(node, c, pl) <= r2)
+                if (d2[c] <= reach*reach)
                 {
                     stack[depth++] = node->child[c];
                 }
             }
             continue;
         }
-        const ng_patch_rec *r = s->recs + NG_LEAF_FIRST(ref);
-        for (int j = NG_LEAF_COUNT(ref); j > 0; --j, ++r)
+        size_t first = (size_t)NG_LEAF_FIRST(ref);
+        for (size_t j = first; j < first + (size_t)NG_LEAF_COUNT(ref); ++j)
         {
-            if (ng_patch_may_touch(r, p, radius))
+            if (patch_bound2(&s->tests[j], &lp, radius) >= 0)
             {
-                if (count < capacity) patches[count] = r->tri;
+                if (count < capacity) patches[count] = s->recs[j].tri;
                 ++count;
             }
         }

@@ -8,6 +8,9 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "nagata/patch.h"
 #include "nagata/project.h"
@@ -29,29 +32,46 @@ enum ng_edge_flag
 #define NG_LEAF_FIRST(ref) ((-1 - (ref)) >> 3)
 #define NG_LEAF_COUNT(ref) ((-1 - (ref)) & 7)
 
-/* An inner node of the hierarchy: the boxes of its two children, in single
- * precision in the surface's local frame (coordinates minus s->origin,
- * rounded outward), and their references; 64 bytes, one cache line. */
+/* An inner node of the hierarchy: the boxes of its (up to) four children,
+ * by axis then child, in single precision in the surface's local frame
+ * (coordinates minus s->origin, rounded outward), and their references; an
+ * unused slot has an empty box (lo = +inf, hi = -inf), which no query
+ * reaches.  128 bytes, two cache lines. */
+#define NG_WIDTH 4
 typedef struct ng_bvh_node
 {
-    float lo[2][3], hi[2][3];
-    int32_t child[2];
-    int32_t pad[2];
+    _Alignas(16) float lo[3][NG_WIDTH], hi[3][NG_WIDTH];
+    int32_t child[NG_WIDTH];
+    int32_t pad[NG_WIDTH];
 } ng_bvh_node;
 
-/* What a query reads of one patch, in hierarchy (leaf) order: its
- * control-net box; the separating axes of the candidate test (the flat
- * triangle's normal, then its three in-plane edge normals) with the
- * control net's interval along each; the flat triangle's corners (the
- * start of Newton), the largest magnitude of their coordinates and the
- * patch size (of the Newton tolerance); the patch's largest distance from
- * its flat triangle and the relative error of the flat closest point (the
- * bound before Newton); and the triangle it belongs to. */
+/* A query's stack: at most NG_WIDTH - 1 pending siblings per level of a
+ * hierarchy at most 128 deep. */
+#define NG_QUERY_STACK 512
+
+/* What the candidate test reads of one patch, in hierarchy (leaf) order,
+ * in single precision in the surface's local frame (coordinates minus
+ * s->origin): its control-net box, rounded outward; the separating axes
+ * of the test (the flat triangle's normal, then its three in-plane edge
+ * normals), each rounded to single precision, with the control net's
+ * interval along each, computed in double on the rounded axis and rounded
+ * outward.  112 bytes, laid out for four lanes: a leaf's tests are read
+ * together, the records only for the patches that pass. */
+typedef struct ng_patch_test
+{
+    _Alignas(16) float lo[4], hi[4];  /* box; the fourth lane -inf, +inf */
+    float axis[3][4];                 /* component, then axis */
+    float axis_lo[4], axis_hi[4];
+} ng_patch_test;
+
+/* What a query reads of a patch that passed the test, in the same order:
+ * the flat triangle's corners (the start of Newton), the largest magnitude
+ * of their coordinates and the patch size (of the Newton tolerance); the
+ * patch's largest distance from its flat triangle and the relative error
+ * of the flat closest point (the bound before Newton); and the triangle it
+ * belongs to. */
 typedef struct ng_patch_rec
 {
-    double lo[3], hi[3];
-    double axis[4][3];
-    double axis_lo[4], axis_hi[4];
     double corner[3][3];
     double coord;
     double size;
@@ -92,8 +112,10 @@ struct ng_surface
     size_t n_nodes;
     int32_t root;             /* reference of the root (a leaf when small) */
     double origin[3];         /* of the nodes' local frame */
+    double extent;            /* the surface box's largest side */
     double root_lo[3], root_hi[3]; /* the surface's box */
     double coord;             /* largest magnitude of the points' coordinates */
+    ng_patch_test *tests;     /* one per patch, in leaf order */
     ng_patch_rec *recs;       /* one per patch, in leaf order */
     ng_index *slot;           /* per triangle: its record */
 };
@@ -201,18 +223,67 @@ static inline double ng_box_dist2(const double lo[3], const double hi[3],
     return d2;
 }
 
-/* The squared distance from pl (in the local frame) to the box of child c
- * of node; plain comparisons, no libm calls. */
-static inline double ng_node_dist2(const ng_bvh_node *node, int c, const double pl[3])
+/* A query point in the surface's local frame, in single precision (the
+ * fourth lane 0), and the widening of the distances computed from it:
+ * 1e-6 of the coordinates involved (the hierarchy's are within the
+ * surface's extent of the origin), some eight float steps. */
+typedef struct ng_local_point
 {
-    double d2 = 0;
+    _Alignas(16) float f[4];
+    double margin;
+} ng_local_point;
+
+static inline ng_local_point ng_local_point_of(const ng_surface *s, const double pl[3])
+{
+    ng_local_point q = {{(float)pl[0], (float)pl[1], (float)pl[2], 0}, 0};
+    double m = fmax(fmax(fabs(pl[0]), fabs(pl[1])), fabs(pl[2]));
+    q.margin = 1e-6*(m + s->extent);
+    return q;
+}
+
+/* How far from q a box or a test must come to be within distance r of
+ * the exact point: r widened by 1e-6 of itself (the tests' axes are unit
+ * to single precision) and by the margin.  The same for the nodes and the
+ * patches, so a patch the test passes is never behind a pruned node. */
+static inline double ng_reach(const ng_local_point *q, double r)
+{
+    return r*(1 + 1e-6) + q->margin;
+}
+
+/* The squared distances from q to the boxes of the children of node, in
+ * single precision, four at once where SSE is there.  Each distance is
+ * within q->margin of the exact one: a caller prunes beyond the distance
+ * it wants plus the margin. */
+static inline void ng_node_dist2(const ng_bvh_node *node, const ng_local_point *q,
+                                 float d2[NG_WIDTH])
+{
+#if defined(__SSE__) && NG_WIDTH == 4
+    __m128 acc = _mm_setzero_ps(), zero = _mm_setzero_ps();
     for (int i = 0; i < 3; ++i)
     {
-        double lo = node->lo[c][i], hi = node->hi[c][i];
-        double d = pl[i] < lo ? lo - pl[i] : (pl[i] > hi ? pl[i] - hi : 0);
-        d2 += d*d;
+        __m128 p = _mm_set1_ps(q->f[i]);
+        __m128 below = _mm_sub_ps(_mm_load_ps(node->lo[i]), p);
+        __m128 above = _mm_sub_ps(p, _mm_load_ps(node->hi[i]));
+        __m128 d = _mm_max_ps(_mm_max_ps(below, above), zero);
+        acc = _mm_add_ps(acc, _mm_mul_ps(d, d));
     }
-    return d2;
+    _mm_storeu_ps(d2, acc);
+#else
+    for (int c = 0; c < NG_WIDTH; ++c)
+    {
+        d2[c] = 0;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+        for (int c = 0; c < NG_WIDTH; ++c)
+        {
+            float below = node->lo[i][c] - q->f[i], above = q->f[i] - node->hi[i][c];
+            float d = below > above ? below : above;
+            d = d > 0 ? d : 0;
+            d2[c] += d*d;
+        }
+    }
+#endif
 }
 
 /* ---- between the .c files ---- */
@@ -237,19 +308,23 @@ static inline void ng_to_local(const ng_surface *s, const double p[3], double pl
 
 ng_status ng_bvh_build(ng_surface *s);
 
-/* The paper's candidate test, shared by both search paths: the patch's box
- * within radius of p and no separating axis between its control net and the
- * ball. */
-int ng_patch_may_touch(const ng_patch_rec *r, const double p[3], double radius);
+/* The paper's candidate test, shared by both search paths: the box of
+ * patch record j (in leaf order) within radius of p and no separating axis
+ * between its control net and the ball. */
+int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius);
 
 /* The same test, and a lower bound on the distance from p to the patch:
  * the squared bound, or -1 when the patch cannot come within radius. */
-double ng_patch_bound2(const ng_patch_rec *r, const double p[3], double radius);
+double ng_patch_bound2(const ng_surface *s, size_t j, const double p[3], double radius);
 
 /* The candidates of leaf ref that pass the test at radius with a squared
- * bound at most limit2, nearest bound first: their offsets from the leaf's
- * first record in idx, their squared bounds in bound2; returns the count. */
-int ng_leaf_candidates(const ng_surface *s, int32_t ref, const double p[3],
+ * bound at most limit2, nearest bound first, for the point q: their
+ * offsets from the leaf's first record in idx, their squared bounds in
+ * bound2; returns the count. */
+int ng_leaf_candidates(const ng_surface *s, int32_t ref, const ng_local_point *q,
                        double radius, double limit2, int idx[8], double bound2[8]);
+
+/* patch.c: the box of patch t's control net. */
+void ng_net_box(const ng_surface *s, ng_index t, double lo[3], double hi[3]);
 
 #endif

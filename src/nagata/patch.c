@@ -619,10 +619,10 @@ static void flat_normal_and_size(ng_surface *s, size_t t)
 
 /* The box of patch t: that of its control net, which holds the patch
  * (the convex hull property of the Bezier form). */
-static void net_box(ng_surface *s, size_t t)
+void ng_net_box(const ng_surface *s, ng_index t, double lo[3], double hi[3])
 {
-    double *lo = s->boxes + 6*t, *hi = lo + 3, cp[10][3];
-    int n_cp = ng_patch_net(s, (ng_index)t, cp);
+    double cp[10][3];
+    int n_cp = ng_patch_net(s, t, cp);
     for (int i = 0; i < 3; ++i)
     {
         lo[i] = hi[i] = cp[0][i];
@@ -641,7 +641,7 @@ void ng_build_patches(ng_surface *s)
     {
         patch_coefficients(s, t);
         flat_normal_and_size(s, t);
-        net_box(s, t);
+        ng_net_box(s, (ng_index)t, s->boxes + 6*t, s->boxes + 6*t + 3);
     }
 }
 
@@ -725,7 +725,5 @@ void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
 
 void ng_patch_box(const ng_surface *s, ng_index t, double lo[3], double hi[3])
 {
-    const ng_patch_rec *r = &s->recs[s->slot[t]];
-    memcpy(lo, r->lo, sizeof r->lo);
-    memcpy(hi, r->hi, sizeof r->hi);
+    ng_net_box(s, t, lo, hi);
 }

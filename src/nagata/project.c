@@ -502,6 +502,7 @@ typedef struct search_state
 {
     const ng_surface *surf;
     const double *p;
+    ng_local_point lp;        /* p in the surface's local frame */
     double radius;
     const ng_project_config *cfg;
     ng_projection best, trial;
@@ -588,10 +589,10 @@ static void search_brute_force(search_state *q)
     const ng_surface *surf = q->surf;
     for (size_t t = 0; t < surf->n_tris; ++t)
     {
-        const ng_patch_rec *r = &surf->recs[surf->slot[t]];
-        if (may_beat(q, ng_patch_bound2(r, q->p, q->best_d)))
+        ng_index j = surf->slot[t];
+        if (may_beat(q, ng_patch_bound2(surf, (size_t)j, q->p, q->best_d)))
         {
-            project_candidate(q, r);
+            project_candidate(q, &surf->recs[j]);
         }
     }
 }
@@ -606,7 +607,7 @@ static void search_leaf(search_state *q, int32_t ref)
     const ng_patch_rec *r = q->surf->recs + NG_LEAF_FIRST(ref);
     int idx[8];
     double bound2[8], d = q->best_d + q->slack;
-    int n = ng_leaf_candidates(q->surf, ref, q->p, q->best_d, d*d, idx, bound2);
+    int n = ng_leaf_candidates(q->surf, ref, &q->lp, q->best_d, d*d, idx, bound2);
     for (int k = 0; k < n; ++k)
     {
         if (may_beat(q, bound2[k]))
@@ -616,24 +617,44 @@ static void search_leaf(search_state *q, int32_t ref)
     }
 }
 
-/* The BVH search: depth-first, nearer child first; each reference is pushed
- * with its box's squared distance, computed once, and dropped when popped
- * if the best distance so far has shrunk below it. */
+/* Start loading what a reference pushed on the stack will read: an inner
+ * node's line, or a leaf's tests (a random query misses the cache at every
+ * level; loads issued at push time overlap with the work on the nearer
+ * child). */
+static inline void prefetch(const ng_surface *surf, int32_t ref)
+{
+    if (ref >= 0)
+    {
+        __builtin_prefetch(&surf->nodes[ref]);
+        __builtin_prefetch((const char *)&surf->nodes[ref] + 64);
+        return;
+    }
+    const char *t = (const char *)(surf->tests + NG_LEAF_FIRST(ref));
+    size_t bytes = (size_t)NG_LEAF_COUNT(ref)*sizeof *surf->tests;
+    for (size_t b = 0; b < bytes; b += 64)
+    {
+        __builtin_prefetch(t + b);
+    }
+}
+
+/* The BVH search: depth-first, nearest child first; each reference is
+ * pushed with its box's squared distance, computed once, and dropped when
+ * popped if the best distance so far has shrunk below it. */
 static void search_bvh(search_state *q)
 {
     const ng_surface *surf = q->surf;
-    double pl[3];
-    ng_to_local(surf, q->p, pl);
-    int32_t ref_stack[NG_STACK_DEPTH];
-    double d2_stack[NG_STACK_DEPTH];
+    const ng_local_point *lp = &q->lp;
+    int32_t ref_stack[NG_QUERY_STACK];
+    float d2_stack[NG_QUERY_STACK];
     size_t depth = 0;
     ref_stack[0] = surf->root;
-    d2_stack[0] = ng_box_dist2(surf->root_lo, surf->root_hi, q->p);
+    d2_stack[0] = 0; /* the root's box is tested by its node */
     depth = 1;
     while (depth)
     {
         --depth;
-        if (d2_stack[depth] > q->best_d*q->best_d)
+        double reach = ng_reach(lp, q->best_d);
+        if (d2_stack[depth] > reach*reach)
         {
             continue;
         }
@@ -644,19 +665,30 @@ static void search_bvh(search_state *q)
             continue;
         }
         const ng_bvh_node *node = &surf->nodes[ref];
-        double da = ng_node_dist2(node, 0, pl), db = ng_node_dist2(node, 1, pl);
-        int near = da <= db ? 0 : 1;
-        double dn = near ? db : da, df = near ? da : db;
-        double best2 = q->best_d*q->best_d;
-        if (df <= best2)
+        float d2[NG_WIDTH];
+        double best2 = reach*reach;
+        ng_node_dist2(node, lp, d2);
+        /* the children within reach, farthest first on the stack */
+        int order[NG_WIDTH], n = 0;
+        for (int c = 0; c < NG_WIDTH; ++c)
         {
-            ref_stack[depth] = node->child[1 - near];
-            d2_stack[depth++] = df;
+            if (d2[c] <= best2)
+            {
+                int k = n++;
+                while (k > 0 && d2[order[k - 1]] < d2[c])
+                {
+                    order[k] = order[k - 1];
+                    --k;
+                }
+                order[k] = c;
+            }
         }
-        if (dn <= best2)
+        for (int k = 0; k < n; ++k)
         {
-            ref_stack[depth] = node->child[near];
-            d2_stack[depth++] = dn;
+            int c = order[k];
+            prefetch(surf, node->child[c]);
+            ref_stack[depth] = node->child[c];
+            d2_stack[depth++] = d2[c];
         }
     }
 }
@@ -706,6 +738,9 @@ ng_status ng_project_point(const ng_surface *surf, const double p[3], double rad
     search_state q;
     q.surf = surf;
     q.p = p;
+    double pl[3];
+    ng_to_local(surf, p, pl);
+    q.lp = ng_local_point_of(surf, pl);
     q.radius = radius;
     q.cfg = cfg;
     q.have = 0;

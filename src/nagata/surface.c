@@ -58,6 +58,7 @@ void ng_surface_destroy(ng_surface *s)
     free(s->boxes);
     free(s->size);
     free(s->nodes);
+    free(s->tests);
     free(s->recs);
     free(s->slot);
     free(s);
@@ -713,7 +714,7 @@ size_t ng_surface_bytes(const ng_surface *s)
     return sizeof *s
         + np*(3*sizeof(double) + 1)
         + nt*(3*sizeof(ng_index)*3 + (9 + s->coeff_stride + 3 + 1)*sizeof(double)
-              + sizeof(ng_patch_rec) + sizeof(ng_index))
+              + sizeof(ng_patch_test) + sizeof(ng_patch_rec) + sizeof(ng_index))
         + ne*(1 + 3*sizeof(double))
         + (s->net ? nt*30*sizeof(double) + ne*6*sizeof(double) : 0)
         + s->n_nodes*sizeof(ng_bvh_node);
