@@ -296,6 +296,10 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied,
 /* patch.c: edge coefficients, patch polynomials, boxes. */
 void ng_build_patches(ng_surface *s);
 
+/* ng_patch_evaluate but the normal (left unset): what Newton needs. */
+void ng_patch_derivatives(const ng_surface *s, ng_index t, double eta, double zeta,
+                          ng_patch_eval *out);
+
 /* The control net of patch t: 6 points (quadratic) or 10 (arc); returns
  * the count. */
 int ng_patch_net(const ng_surface *s, ng_index t, double cp[10][3]);

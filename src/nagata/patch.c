@@ -685,8 +685,8 @@ void ng_patch_point(const ng_surface *s, ng_index t, double eta, double zeta,
     }
 }
 
-void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
-                       ng_patch_eval *out)
+void ng_patch_derivatives(const ng_surface *s, ng_index t, double eta, double zeta,
+                          ng_patch_eval *out)
 {
     const double *q = s->coeff + s->coeff_stride*t;
     ng_patch_point(s, t, eta, zeta, out->x);
@@ -711,6 +711,12 @@ void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
             out->x_zeta_zeta[i] += 2*c12*eta + 6*c03*zeta;
         }
     }
+}
+
+void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
+                       ng_patch_eval *out)
+{
+    ng_patch_derivatives(s, t, eta, zeta, out);
     ng_cross(out->x_eta, out->x_zeta, out->normal);
     double len = ng_normalise(out->normal);
     if (!(len > 1e-14*s->size[t]*s->size[t]))

@@ -326,42 +326,60 @@ static int free_direction(const ng_patch_eval *e, const double r[3], const doubl
 
 /* Backtracking (Armijo) along d from s: alpha halved, at most 60 times,
  * until f(trial) <= f0 + 1e-4 alpha slope plus the round-off allowance;
- * each trial point clamped into the domain.  The last trial is returned. */
+ * each trial point clamped into the domain.  The last trial is returned,
+ * with its point and derivatives in *at (the full step's evaluation is the
+ * next iteration's, which most steps take). */
 static void armijo_step(const ng_surface *surf, ng_index t, const double p[3],
                         const double s[2], const double d[2], double alpha,
-                        double slope, double f0, double allowance, double trial[2])
+                        double slope, double f0, double allowance, double trial[2],
+                        ng_patch_eval *at)
 {
-    for (int half = 0; half < 60; ++half)
+    int half = 0;
+    for (; half < 60; ++half)
     {
         trial[0] = s[0] + alpha*d[0];
         trial[1] = s[1] + alpha*d[1];
         clamp_domain(trial);
-        if (0.5*dist2_at(surf, t, trial, p)
-            <= f0 + 1e-4*alpha*slope + allowance)
+        double f;
+        if (half == 0)
+        {
+            ng_patch_derivatives(surf, t, trial[0], trial[1], at);
+            double r[3];
+            ng_sub(at->x, p, r);
+            f = 0.5*ng_dot(r, r);
+        }
+        else
+        {
+            f = 0.5*dist2_at(surf, t, trial, p);
+        }
+        if (f <= f0 + 1e-4*alpha*slope + allowance)
         {
             break;
         }
         alpha *= 0.5;
     }
+    if (half > 0)
+    {
+        ng_patch_derivatives(surf, t, trial[0], trial[1], at);
+    }
 }
 
 /* One iteration of the constrained Newton method of ng_project_on_patch
- * from s (updated in place): active bounds, the direction in the free
- * subspace, the line search, and the physical length of the move compared
- * with tol.  Returns an NG_STEP_ outcome. */
+ * from s (updated in place), whose point and derivatives are in *e (updated
+ * to the new s): active bounds, the direction in the free subspace, the
+ * line search, and the physical length of the move compared with tol.
+ * Returns an NG_STEP_ outcome. */
 static int newton_iteration(const ng_surface *surf, ng_index t, const double p[3],
-                            double roundoff, double tol, double s[2])
+                            double roundoff, double tol, double s[2], ng_patch_eval *e)
 {
-    ng_patch_eval e;
-    ng_patch_evaluate(surf, t, s[0], s[1], &e);
     double r[3];
-    ng_sub(e.x, p, r);
-    double g[2] = {ng_dot(e.x_eta, r), ng_dot(e.x_zeta, r)};
+    ng_sub(e->x, p, r);
+    double g[2] = {ng_dot(e->x_eta, r), ng_dot(e->x_zeta, r)};
 
     int active[3] = {0, 0, 0};
     int n_active = active_bounds(s, g, active);
     double d[2] = {0, 0}, alpha = 0;
-    int collapsed = free_direction(&e, r, s, active, &n_active, d, &alpha);
+    int collapsed = free_direction(e, r, s, active, &n_active, d, &alpha);
     if (n_active >= 2)
     {
         return NG_STEP_STATIONARY; /* a vertex where both edges push outward */
@@ -379,28 +397,33 @@ static int newton_iteration(const ng_surface *surf, ng_index t, const double p[3
     double f0 = 0.5*ng_dot(r, r);
     double allowance = ng_norm(r)*roundoff + roundoff*roundoff;
     double trial[2];
-    armijo_step(surf, t, p, s, d, alpha, slope, f0, allowance, trial);
+    ng_patch_eval at;
+    armijo_step(surf, t, p, s, d, alpha, slope, f0, allowance, trial, &at);
     double move[3];
     for (int i = 0; i < 3; ++i)
     {
-        move[i] = (trial[0] - s[0])*e.x_eta[i] + (trial[1] - s[1])*e.x_zeta[i];
+        move[i] = (trial[0] - s[0])*e->x_eta[i] + (trial[1] - s[1])*e->x_zeta[i];
     }
     s[0] = trial[0];
     s[1] = trial[1];
+    *e = at;
     return ng_norm(move) <= tol ? NG_STEP_CONVERGED : NG_STEP_MOVED;
 }
 
 /* Newton iterations from s until converged, collapsed or max_iterations;
  * the iterations counted are those that took a line-search step.  Sets
- * out->iterations, out->collapsed and NG_ERR_MAXITER in out->status. */
-static void newton_on_patch(const ng_surface *surf, ng_index t, const double p[3],
-                            const ng_project_config *cfg, double roundoff,
-                            double tol, double s[2], ng_projection *out)
+ * out->iterations, out->collapsed and NG_ERR_MAXITER in out->status, and
+ * returns the squared distance from p to the final point. */
+static double newton_on_patch(const ng_surface *surf, ng_index t, const double p[3],
+                              const ng_project_config *cfg, double roundoff,
+                              double tol, double s[2], ng_projection *out)
 {
     int converged = 0, it = 0;
+    ng_patch_eval e;
+    ng_patch_derivatives(surf, t, s[0], s[1], &e);
     for (; it < cfg->max_iterations && !converged; ++it)
     {
-        int step = newton_iteration(surf, t, p, roundoff, tol, s);
+        int step = newton_iteration(surf, t, p, roundoff, tol, s, &e);
         if (step == NG_STEP_STATIONARY)
         {
             converged = 1;
@@ -418,6 +441,9 @@ static void newton_on_patch(const ng_surface *surf, ng_index t, const double p[3
     {
         out->status = NG_ERR_MAXITER;
     }
+    double r[3];
+    ng_sub(e.x, p, r);
+    return ng_dot(r, r);
 }
 
 /*
@@ -559,8 +585,7 @@ static void project_candidate(search_state *q, const ng_patch_rec *r)
             }
         }
         double roundoff, tol = patch_tolerance(r, p, q->cfg->step_tol, &roundoff);
-        newton_on_patch(q->surf, r->tri, p, q->cfg, roundoff, tol, s, tr);
-        tr->distance = sqrt(dist2_at(q->surf, r->tri, s, p));
+        tr->distance = sqrt(newton_on_patch(q->surf, r->tri, p, q->cfg, roundoff, tol, s, tr));
     }
     tr->eta = s[0];
     tr->zeta = s[1];
