@@ -1,17 +1,20 @@
 /*
  * bvh.c - bounding-volume hierarchy over the patches' control-net boxes, the
- * patch records a query reads, and the candidate test and lower bound shared
- * with the brute-force reference.
+ * patch tests and records a query reads, and the candidate test and lower
+ * bound shared with the brute-force reference.
  *
  * Build: top-down; a node is split by the binned surface-area heuristic
  * over its box centres (split_sah), by the median along the longest axis of
  * their extent where that finds no split (quickselect), into leaves of at
- * most NG_LEAF_SIZE patches; O(n log n) overall.  Stored compactly: each
- * inner node holds both children's boxes (one cache line, single precision
- * in a frame local to the surface, rounded outward), so a query tests both
- * children from the parent it has already read; the patch records follow
- * the leaf order, so a leaf's patches are contiguous.  The hierarchy stores
- * no radius: a query pads by its own radius.
+ * most NG_LEAF_SIZE patches; O(n log n) overall.  Stored compactly: the
+ * binary tree is collapsed into NG_WIDTH-wide nodes, each holding its
+ * children's boxes (two cache lines, single precision in a frame local to
+ * the surface, rounded outward, laid out so that one query tests the four
+ * at once); the patch tests (box and separating axes, single precision,
+ * four lanes) and records follow the leaf order, so a leaf's patches are
+ * contiguous.  Single-precision distances are widened by a margin
+ * (ng_reach) so that no patch the exact test keeps is pruned.  The
+ * hierarchy stores no radius: a query pads by its own radius.
  */
 #include <float.h>
 #include <stdlib.h>
@@ -521,32 +524,31 @@ static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test
     }
 }
 
-/* The record of patch t: its corners and the figures of the Newton
- * tolerance and of the bound before Newton. */
+/* The record of patch t: the figures of the Newton tolerance and of the
+ * bound before Newton. */
 static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
 {
     r->tri = t;
     double cp[10][3];
     int n_cp = ng_patch_net(s, t, cp);
-    const ng_index *v = s->tris + 3*t;
-    r->coord = 0;
-    for (int k = 0; k < 3; ++k)
-    {
-        memcpy(r->corner[k], s->points + 3*v[k], sizeof r->corner[k]);
-        for (int i = 0; i < 3; ++i)
-        {
-            double m = fabs(r->corner[k][i]);
-            r->coord = m > r->coord ? m : r->coord;
-        }
-    }
     r->size = s->size[t];
     r->deviation = deviation(s, t, cp, n_cp);
     /* the flat closest point's barycentrics divide by the area: their
      * round-off moves the point along the triangle by about eps (coordinate
      * magnitude) size^2/(2 area), which a sliver turns large */
+    const double *x[3];
+    ng_corners(s, t, x);
+    r->coord = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            r->coord = fmax(r->coord, fabs(x[k][i]));
+        }
+    }
     double ab[3], ac[3], nn[3];
-    ng_sub(r->corner[1], r->corner[0], ab);
-    ng_sub(r->corner[2], r->corner[0], ac);
+    ng_sub(x[1], x[0], ab);
+    ng_sub(x[2], x[0], ac);
     ng_cross(ab, ac, nn);
     double area2 = ng_norm(nn);
     r->flat_error = area2 > 0 ? 64*DBL_EPSILON*r->size*r->size/area2 : HUGE_VAL;
@@ -592,13 +594,18 @@ ng_status ng_bvh_build(ng_surface *s)
         fill_test(s, order[j], pad, &s->tests[j]);
         fill_rec(s, order[j], &s->recs[j]);
         s->slot[order[j]] = (ng_index)j;
-        s->coord = fmax(s->coord, s->recs[j].coord);
+    }
+    for (size_t i = 0; i < 3*s->n_points; ++i)
+    {
+        s->coord = fmax(s->coord, fabs(s->points[i]));
     }
     free(order);
     free(b);
     free(inner_of);
     free(s->boxes);
-    s->boxes = NULL;
+    free(s->flat_normal);
+    free(s->size);
+    s->boxes = s->flat_normal = s->size = NULL;
     return NG_OK;
 }
 
@@ -680,15 +687,16 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
 
 int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius)
 {
-    return ng_patch_bound2(s, j, p, radius) >= 0;
-}
-
-double ng_patch_bound2(const ng_surface *s, size_t j, const double p[3], double radius)
-{
     double pl[3];
     ng_to_local(s, p, pl);
     ng_local_point q = ng_local_point_of(s, pl);
-    return patch_bound2(&s->tests[j], &q, radius);
+    return patch_bound2(&s->tests[j], &q, radius) >= 0;
+}
+
+double ng_patch_bound2(const ng_surface *s, size_t j, const ng_local_point *q,
+                       double radius)
+{
+    return patch_bound2(&s->tests[j], q, radius);
 }
 
 /* The candidates of a leaf, nearest lower bound first: the records (offsets
@@ -731,11 +739,14 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
                         size_t capacity)
 {
     size_t count = 0;
+    double pl[3];
+    ng_to_local(s, p, pl);
+    ng_local_point lp = ng_local_point_of(s, pl);
     if (method == NG_SEARCH_BRUTE_FORCE)
     {
         for (size_t t = 0; t < s->n_tris; ++t)
         {
-            if (ng_patch_may_touch(s, s->slot[t], p, radius))
+            if (patch_bound2(&s->tests[s->slot[t]], &lp, radius) >= 0)
             {
                 if (count < capacity) patches[count] = (ng_index)t;
                 ++count;
@@ -744,16 +755,10 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
         return count;
     }
 
-    double r2 = radius*radius, pl[3];
-    ng_to_local(s, p, pl);
-    ng_local_point lp = ng_local_point_of(s, pl);
     double reach = ng_reach(&lp, radius);
     int32_t stack[NG_QUERY_STACK];
     size_t depth = 0;
-    if (ng_box_dist2(s->root_lo, s->root_hi, p) <= r2)
-    {
-        stack[depth++] = s->root;
-    }
+    stack[depth++] = s->root; /* its box is tested by its node */
     while (depth)
     {
         int32_t ref = stack[--depth];

@@ -64,15 +64,14 @@ typedef struct ng_patch_test
     float axis_lo[4], axis_hi[4];
 } ng_patch_test;
 
-/* What a query reads of a patch that passed the test, in the same order:
- * the flat triangle's corners (the start of Newton), the largest magnitude
- * of their coordinates and the patch size (of the Newton tolerance); the
- * patch's largest distance from its flat triangle and the relative error
- * of the flat closest point (the bound before Newton); and the triangle it
- * belongs to. */
+/* What a query reads of a patch that passed the test, in the same order
+ * (the flat triangle's corners come from points and tris): the largest
+ * magnitude of the corners' coordinates and the patch size (of the Newton
+ * tolerance); the patch's largest distance from its flat triangle and the
+ * relative error of the flat closest point (the bound before Newton); and
+ * the triangle it belongs to. */
 typedef struct ng_patch_rec
 {
-    double corner[3][3];
     double coord;
     double size;
     double deviation;
@@ -103,10 +102,11 @@ struct ng_surface
                                  the edge's lower and higher point index */
     double *net;              /* arc model, 30 per triangle: the cubic net
                                  (ng_arc_net order) */
-    double *flat_normal;      /* 3 per triangle, unit, flip applied */
-    double *boxes;            /* 6 per triangle: control-net box lo, hi (build
-                                 only: freed once the hierarchy holds them) */
-    double *size;             /* 1 per triangle: longest edge */
+    double *flat_normal;      /* build only (freed once the hierarchy holds
+                                 what it needs): 3 per triangle, unit, flip
+                                 applied (ng_flat_normal computes one) */
+    double *boxes;            /* build only: 6 per triangle, control-net box */
+    double *size;             /* build only: 1 per triangle, longest edge */
 
     ng_bvh_node *nodes;       /* inner nodes, the root first */
     size_t n_nodes;
@@ -300,6 +300,19 @@ void ng_build_patches(ng_surface *s);
 void ng_patch_derivatives(const ng_surface *s, ng_index t, double eta, double zeta,
                           ng_patch_eval *out);
 
+/* The corners of triangle t. */
+static inline void ng_corners(const ng_surface *s, ng_index t, const double *x[3])
+{
+    const ng_index *v = s->tris + 3*(size_t)t;
+    x[0] = s->points + 3*(size_t)v[0];
+    x[1] = s->points + 3*(size_t)v[1];
+    x[2] = s->points + 3*(size_t)v[2];
+}
+
+/* patch.c: the unit normal (flip applied) and the longest edge of
+ * triangle t. */
+double ng_flat_normal(const ng_surface *s, ng_index t, double n[3]);
+
 /* The control net of patch t: 6 points (quadratic) or 10 (arc); returns
  * the count. */
 int ng_patch_net(const ng_surface *s, ng_index t, double cp[10][3]);
@@ -317,9 +330,10 @@ ng_status ng_bvh_build(ng_surface *s);
  * between its control net and the ball. */
 int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius);
 
-/* The same test, and a lower bound on the distance from p to the patch:
- * the squared bound, or -1 when the patch cannot come within radius. */
-double ng_patch_bound2(const ng_surface *s, size_t j, const double p[3], double radius);
+/* The same test, and a lower bound on the distance from the point q to the
+ * patch: the squared bound, or -1 when the patch cannot come within radius. */
+double ng_patch_bound2(const ng_surface *s, size_t j, const ng_local_point *q,
+                       double radius);
 
 /* The candidates of leaf ref that pass the test at radius with a squared
  * bound at most limit2, nearest bound first, for the point q: their

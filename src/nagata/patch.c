@@ -598,23 +598,26 @@ static void patch_coefficients(ng_surface *s, size_t t)
 /* The flat triangle's unit normal (flipped with flip_normals), the normal
  * of last resort of a collapsed patch, and the patch size: its longest
  * side. */
-static void flat_normal_and_size(ng_surface *s, size_t t)
+double ng_flat_normal(const ng_surface *s, ng_index t, double n[3])
 {
-    const ng_index *v = s->tris + 3*t;
-    const double *x00 = s->points + 3*v[0];
-    const double *x10 = s->points + 3*v[1];
-    const double *x11 = s->points + 3*v[2];
-    double ab[3], ac[3], bc[3], *n = s->flat_normal + 3*t;
-    ng_sub(x10, x00, ab);
-    ng_sub(x11, x00, ac);
-    ng_sub(x11, x10, bc);
+    const double *x[3];
+    ng_corners(s, t, x);
+    double ab[3], ac[3], bc[3];
+    ng_sub(x[1], x[0], ab);
+    ng_sub(x[2], x[0], ac);
+    ng_sub(x[2], x[1], bc);
     ng_cross(ab, ac, n);
     ng_normalise(n);
     if (s->config.flip_normals)
     {
         ng_scale(n, -1);
     }
-    s->size[t] = sqrt(fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc))));
+    return sqrt(fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc))));
+}
+
+static void flat_normal_and_size(ng_surface *s, size_t t)
+{
+    s->size[t] = ng_flat_normal(s, (ng_index)t, s->flat_normal + 3*t);
 }
 
 /* The box of patch t: that of its control net, which holds the patch
@@ -719,9 +722,10 @@ void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
     ng_patch_derivatives(s, t, eta, zeta, out);
     ng_cross(out->x_eta, out->x_zeta, out->normal);
     double len = ng_normalise(out->normal);
-    if (!(len > 1e-14*s->size[t]*s->size[t]))
+    double size = s->recs ? s->recs[s->slot[t]].size : s->size[t];
+    if (!(len > 1e-14*size*size))
     {
-        memcpy(out->normal, s->flat_normal + 3*t, sizeof out->normal);
+        ng_flat_normal(s, t, out->normal);
     }
     else if (s->config.flip_normals)
     {

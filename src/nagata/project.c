@@ -258,15 +258,20 @@ enum
     NG_STEP_COLLAPSED       /* not moved: no 2D step on a collapsed patch */
 };
 
+/* The largest magnitude of the coordinates of p and of record r's
+ * corners. */
+static double coord_scale(const ng_patch_rec *r, const double p[3])
+{
+    return fmax(fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2])), r->coord);
+}
+
 /* The convergence tolerance on patch r: step_tol times the patch size plus
  * the round-off of the coordinates (8 ulp of the largest of p and the
  * corners), which is also returned in *roundoff. */
 static double patch_tolerance(const ng_patch_rec *r, const double p[3],
                               double step_tol, double *roundoff)
 {
-    double coord = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
-    coord = fmax(coord, r->coord);
-    *roundoff = 8*DBL_EPSILON*coord;
+    *roundoff = 8*DBL_EPSILON*coord_scale(r, p);
     return step_tol*r->size + *roundoff;
 }
 
@@ -472,7 +477,9 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
     double tol = patch_tolerance(r, p, cfg->step_tol, &roundoff);
 
     double s[2];
-    flat_closest(r->corner[0], r->corner[1], r->corner[2], p, s);
+    const double *x[3];
+    ng_corners(surf, t, x);
+    flat_closest(x[0], x[1], x[2], p, s);
     out->status = NG_OK;
     out->iterations = 0;
     out->patches_tested = 1;
@@ -536,16 +543,15 @@ typedef struct search_state
     double best_d, slack;
 } search_state;
 
-/* The distance from p to the flat triangle's point s of record r, the point
- * evaluated as the flat patch's polynomial is, c00 + eta c10 + zeta c01
- * (c10 = x10 - x00, c01 = x11 - x10). */
-static double flat_distance(const ng_patch_rec *r, const double p[3], const double s[2])
+/* The distance from p to the flat triangle's point s, x its corners, the
+ * point evaluated as the flat patch's polynomial is, c00 + eta c10 + zeta
+ * c01 (c10 = x10 - x00, c01 = x11 - x10). */
+static double flat_distance(const double *x[3], const double p[3], const double s[2])
 {
     double d[3];
     for (int i = 0; i < 3; ++i)
     {
-        d[i] = p[i] - (r->corner[0][i] + s[0]*(r->corner[1][i] - r->corner[0][i])
-                       + s[1]*(r->corner[2][i] - r->corner[1][i]));
+        d[i] = p[i] - (x[0][i] + s[0]*(x[1][i] - x[0][i]) + s[1]*(x[2][i] - x[1][i]));
     }
     return ng_norm(d);
 }
@@ -564,22 +570,23 @@ static void project_candidate(search_state *q, const ng_patch_rec *r)
     const double *p = q->p;
     ng_projection *tr = &q->trial;
     double s[2];
-    flat_closest(r->corner[0], r->corner[1], r->corner[2], p, s);
+    const double *x[3];
+    ng_corners(q->surf, r->tri, x);
+    flat_closest(x[0], x[1], x[2], p, s);
     tr->status = NG_OK;
     tr->iterations = 0;
     tr->collapsed = 0;
     tr->patch = r->tri;
     if (q->surf->config.model == NG_MODEL_FLAT)
     {
-        tr->distance = flat_distance(r, p, s);
+        tr->distance = flat_distance(x, p, s);
     }
     else
     {
         if (r->deviation > 0)
         {
-            double scale = fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2]));
-            double error = r->flat_error*(fmax(scale, r->coord) + r->size);
-            if (flat_distance(r, p, s) - r->deviation - error > q->best_d + q->slack)
+            double error = r->flat_error*(coord_scale(r, p) + r->size);
+            if (flat_distance(x, p, s) - r->deviation - error > q->best_d + q->slack)
             {
                 return;
             }
@@ -615,7 +622,7 @@ static void search_brute_force(search_state *q)
     for (size_t t = 0; t < surf->n_tris; ++t)
     {
         ng_index j = surf->slot[t];
-        if (may_beat(q, ng_patch_bound2(surf, (size_t)j, q->p, q->best_d)))
+        if (may_beat(q, ng_patch_bound2(surf, (size_t)j, &q->lp, q->best_d)))
         {
             project_candidate(q, &surf->recs[j]);
         }
@@ -633,6 +640,16 @@ static void search_leaf(search_state *q, int32_t ref)
     int idx[8];
     double bound2[8], d = q->best_d + q->slack;
     int n = ng_leaf_candidates(q->surf, ref, &q->lp, q->best_d, d*d, idx, bound2);
+    for (int k = 0; k < n; ++k)
+    {
+        /* the corners of every candidate start loading before the first
+         * is projected */
+        const ng_index *v = q->surf->tris + 3*(size_t)r[idx[k]].tri;
+        for (int c = 0; c < 3; ++c)
+        {
+            __builtin_prefetch(q->surf->points + 3*(size_t)v[c]);
+        }
+    }
     for (int k = 0; k < n; ++k)
     {
         if (may_beat(q, bound2[k]))
@@ -723,9 +740,10 @@ static void search_bvh(search_state *q)
  * from there), widened by the slack. */
 static double upper_bound(const search_state *q, ng_index t)
 {
-    const ng_patch_rec *r = &q->surf->recs[q->surf->slot[t]];
     double s[2];
-    flat_closest(r->corner[0], r->corner[1], r->corner[2], q->p, s);
+    const double *x[3];
+    ng_corners(q->surf, t, x);
+    flat_closest(x[0], x[1], x[2], q->p, s);
     return sqrt(dist2_at(q->surf, t, s, q->p)) + q->slack;
 }
 

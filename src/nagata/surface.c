@@ -713,7 +713,7 @@ size_t ng_surface_bytes(const ng_surface *s)
     size_t nt = s->n_tris, np = s->n_points, ne = s->n_edges;
     return sizeof *s
         + np*(3*sizeof(double) + 1)
-        + nt*(3*sizeof(ng_index)*3 + (9 + s->coeff_stride + 3 + 1)*sizeof(double)
+        + nt*(3*sizeof(ng_index)*3 + (9 + s->coeff_stride)*sizeof(double)
               + sizeof(ng_patch_test) + sizeof(ng_patch_rec) + sizeof(ng_index))
         + ne*(1 + 3*sizeof(double))
         + (s->net ? nt*30*sizeof(double) + ne*6*sizeof(double) : 0)
