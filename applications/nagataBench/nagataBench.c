@@ -239,6 +239,51 @@ static ng_surface *build(const ng_shape *m, ng_surface_model model, double *seco
     return s;
 }
 
+/* Embree's hierarchy over our patches (bench_reference_build_patches): its
+ * build time, cold and warm queries per second (the fastest of rounds),
+ * the largest difference of its cold distances from ours (d_ours, in h)
+ * and its failed queries. */
+typedef struct patch_reference_stats
+{
+    double build_s, qps, qps_warm, max_diff;
+    long failed;
+} patch_reference_stats;
+
+static patch_reference_stats run_patch_reference(const ng_surface *s, const double *cold,
+                                                 const double *coherent, long count,
+                                                 double radius, int rounds,
+                                                 const double *d_ours, double h)
+{
+    patch_reference_stats st = {HUGE_VAL, 0, 0, 0, 0};
+    double *d = malloc(sizeof(double)*count), total = 0;
+    bench_reference *r = NULL;
+    char error[256] = "";
+    do
+    {
+        bench_reference_destroy(r);
+        double t0 = now();
+        r = bench_reference_build_patches(s, error, sizeof error);
+        double t = now() - t0;
+        if (!r || !d)
+        {
+            fprintf(stderr, "nagataBench: %s\n", r ? "out of memory" : error);
+            exit(1);
+        }
+        st.build_s = fmin(st.build_s, t);
+        total += t;
+    } while (total < build_seconds);
+    for (int round = 0; round < rounds; ++round)
+    {
+        st.qps = fmax(st.qps, run_reference(r, cold, count, radius, 0, d, &st.failed));
+        st.max_diff = max_difference(d, d_ours, count)/h;
+        st.qps_warm = fmax(st.qps_warm, run_reference(r, coherent, count, radius, 1, d,
+                                                      &st.failed));
+    }
+    bench_reference_destroy(r);
+    free(d);
+    return st;
+}
+
 static void usage(void)
 {
     fprintf(stderr, "usage: nagataBench [-min N] [-max N] [-queries Q] [-rounds R]"
@@ -278,12 +323,15 @@ int main(int argc, char **argv)
                          "bytes_per_triangle_flat,qps_flat_bvh_coherent,"
                          "build_cgal_s,qps_cgal,qps_cgal_coherent,"
                          "build_embree_s,qps_embree,qps_embree_coherent,"
-                         "max_diff_cgal,max_diff_embree,max_diff_cgal_embree,edge_length";
+                         "max_diff_cgal,max_diff_embree,max_diff_cgal_embree,edge_length,"
+                         "build_embree_patches_s,qps_embree_patches,"
+                         "qps_embree_patches_coherent,max_diff_embree_patches";
     if (csv) fprintf(csv, "%s\n", header);
 
     printf("nagataBench: spheres, queries within one edge length h, search radius 2h;\n"
            "CGAL AABB_tree (accelerated) and Embree rtcPointQuery (1 thread) on the flat\n"
-           "triangles and the same points; queries/s, cold unless \"warm\"\n");
+           "triangles and the same points, and Embree over our Nagata patches (its\n"
+           "callback our test, bounds and Newton); queries/s, cold unless \"warm\"\n");
     /* one untimed build of each kind first, so that no row's build time
      * includes a library's start-up (Embree's device, first page faults) */
     {
@@ -314,8 +362,9 @@ int main(int argc, char **argv)
         double *cold = make_points(queries, h, 0), *coherent = make_points(queries, h, 1);
         double *d_flat = malloc(sizeof(double)*queries), *d_cgal = malloc(sizeof(double)*queries),
                *d_embree = malloc(sizeof(double)*queries),
+               *d_nagata = malloc(sizeof(double)*queries),
                *d_scratch = malloc(sizeof(double)*queries);
-        if (!d_flat || !d_cgal || !d_embree || !d_scratch)
+        if (!d_flat || !d_cgal || !d_embree || !d_nagata || !d_scratch)
         {
             fprintf(stderr, "nagataBench: out of memory\n");
             return 1;
@@ -330,7 +379,7 @@ int main(int argc, char **argv)
             faster(&fb, run_queries(flat, NG_SEARCH_BVH, cold, queries, radius, 1e30, 0,
                                     d_flat));
             faster(&nb, run_queries(nagata, NG_SEARCH_BVH, cold, queries, radius, 1e30, 0,
-                                    NULL));
+                                    d_nagata));
             faster(&fw, run_queries(flat, NG_SEARCH_BVH, coherent, queries, radius, 1e30, 1,
                                     NULL));
             faster(&nw, run_queries(nagata, NG_SEARCH_BVH, coherent, queries, radius, 1e30, 1,
@@ -350,11 +399,13 @@ int main(int argc, char **argv)
                                      seconds, 0, NULL);
         query_stats nr = run_queries(nagata, NG_SEARCH_BRUTE_FORCE, cold, queries, radius,
                                      seconds, 0, NULL);
+        patch_reference_stats ep = run_patch_reference(nagata, cold, coherent, queries,
+                                                       radius, rounds, d_nagata, h);
         double diff_cgal = max_difference(d_flat, d_cgal, queries)/h;
         double diff_embree = max_difference(d_flat, d_embree, queries)/h;
         double diff_ref = max_difference(d_cgal, d_embree, queries)/h;
         long failed = fb.failed + nb.failed + fw.failed + nw.failed + ab.failed + fr.failed
-                    + nr.failed + ref_failed;
+                    + nr.failed + ref_failed + ep.failed;
 
         printf("\n%zu triangles, h = %.4g\n", m.n_triangles, h);
         printf("  build [us/triangle]  flat %.2f  Nagata %.2f  arc %.2f  CGAL %.2f  Embree %.2f;"
@@ -371,6 +422,10 @@ int main(int argc, char **argv)
         printf("          flat/CGAL %.2fx  Nagata/CGAL %.2fx  flat/Embree %.2fx"
                "  Nagata/Embree %.2fx\n", fw.qps/qw_cgal, nw.qps/qw_cgal, fw.qps/qw_embree,
                nw.qps/qw_embree);
+        printf("  Embree over our patches: build %.2f us/triangle;  cold %.0f (Nagata/it %.2fx)"
+               "  warm %.0f (Nagata/it %.2fx);  max |distance difference|/h %.2e\n",
+               1e6*ep.build_s/m.n_triangles, ep.qps, nb.qps/ep.qps, ep.qps_warm,
+               nw.qps/ep.qps_warm, ep.max_diff);
         printf("  brute   flat %.1f  Nagata %.1f;  Newton mean %.2f max %d, arc %.2f;"
                "  patches/query %.2f;  failed %ld\n", fr.qps, nr.qps, nb.mean_iterations,
                nb.max_iterations, ab.mean_iterations, nb.mean_tested, failed);
@@ -379,21 +434,25 @@ int main(int argc, char **argv)
         char row[1024];
         snprintf(row, sizeof row,
                  "%zu,%.6f,%.6f,%.1f,%.1f,%.1f,%.1f,%.6f,%.1f,%.3f,%.2f,%.2f,%.3f,%d,%.3f,%ld,"
-                 "%.1f,%.1f,%.6f,%.1f,%.1f,%.6f,%.1f,%.1f,%.3e,%.3e,%.3e,%.6e",
+                 "%.1f,%.1f,%.6f,%.1f,%.1f,%.6f,%.1f,%.1f,%.3e,%.3e,%.3e,%.6e,"
+                 "%.6f,%.1f,%.1f,%.3e",
                  m.n_triangles, t_flat, t_nagata, bytes, fb.qps, nb.qps, nw.qps, t_arc, ab.qps,
                  ab.mean_iterations, fr.qps, nr.qps, nb.mean_iterations, nb.max_iterations,
                  nb.mean_tested, failed, bytes_flat, fw.qps, t_cgal, q_cgal, qw_cgal,
-                 t_embree, q_embree, qw_embree, diff_cgal, diff_embree, diff_ref, h);
+                 t_embree, q_embree, qw_embree, diff_cgal, diff_embree, diff_ref, h,
+                 ep.build_s, ep.qps, ep.qps_warm, ep.max_diff);
         printf("csv,%s\n", row);
         if (csv) fprintf(csv, "%s\n", row);
         fflush(stdout);
         if (!(fmax(diff_cgal, fmax(diff_embree, diff_ref)) <= agreement_tolerance)
-            || failed)
+            || !(ep.max_diff <= agreement_tolerance) || failed)
         {
             fprintf(stderr, "nagataBench: FAILED at %zu triangles: the flat distances of"
-                    " ours, CGAL and Embree differ by up to %.2e h (allowed %.0e h), %ld"
+                    " ours, CGAL and Embree differ by up to %.2e h, the Nagata distances of"
+                    " ours and Embree over our patches by %.2e h (allowed %.0e h), %ld"
                     " queries failed\n", m.n_triangles,
-                    fmax(diff_cgal, fmax(diff_embree, diff_ref)), agreement_tolerance, failed);
+                    fmax(diff_cgal, fmax(diff_embree, diff_ref)), ep.max_diff,
+                    agreement_tolerance, failed);
             disagree = 1;
         }
         free(cold);
@@ -401,6 +460,7 @@ int main(int argc, char **argv)
         free(d_flat);
         free(d_cgal);
         free(d_embree);
+        free(d_nagata);
         free(d_scratch);
         bench_reference_destroy(cgal);
         bench_reference_destroy(embree);

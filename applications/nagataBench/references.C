@@ -27,6 +27,8 @@
 
 #include <embree3/rtcore.h>
 
+#include "nagata/nagata.h"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -334,8 +336,189 @@ private:
     RTCScene scene_ = nullptr;
 };
 
+// Embree's hierarchy over the patches of a surface of ours: one user
+// geometry whose primitives are the patches, bounded by their control-net
+// boxes (rounded outward to single precision); the point-query callback
+// projects on each patch Embree reaches with ng_project_candidate (our
+// candidate test, lower bounds and Newton), keeps the nearest and shrinks
+// the radius to it.  The answer is the distance only (no normal, gap or
+// foot of the winner, which ours adds).
+class EmbreePatchReference : public bench_reference
+{
+public:
+    explicit EmbreePatchReference(const ng_surface *s)
+    :
+        surface_(s)
+    {
+        device_ = sharedDevice();
+        if (!device_)
+        {
+            throw std::runtime_error("rtcNewDevice failed");
+        }
+        size_t nt = ng_surface_n_triangles(s);
+        scene_ = rtcNewScene(device_);
+        RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(nt));
+        rtcSetGeometryUserData(g, this);
+        rtcSetGeometryBoundsFunction(g, bounds, this);
+        rtcCommitGeometry(g);
+        rtcAttachGeometry(scene_, g);
+        rtcReleaseGeometry(g);
+        rtcCommitScene(scene_);
+        if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
+        {
+            throw std::runtime_error(error("rtcCommitScene"));
+        }
+        for (size_t t = 0; t < nt; ++t)
+        {
+            double lo[3], hi[3];
+            ng_patch_box(s, static_cast<ng_index>(t), lo, hi);
+            for (int i = 0; i < 3; ++i)
+            {
+                extent_ = std::max(extent_, std::max(std::fabs(lo[i]), std::fabs(hi[i])));
+            }
+        }
+    }
+
+    ~EmbreePatchReference() override
+    {
+        if (scene_) rtcReleaseScene(scene_);
+    }
+
+    long distances(const double *q, long n, double radius, int warm,
+                   double *out) const override
+    {
+        long missed = 0;
+        unsigned last = RTC_INVALID_GEOMETRY_ID;
+        for (long i = 0; i < n; ++i)
+        {
+            Query query;
+            query.self = this;
+            query.p = q + 3*i;
+            query.best = radius;
+            query.found = RTC_INVALID_GEOMETRY_ID;
+            query.slack = 4*FLT_EPSILON*(extent_ + std::sqrt(dot(query.p, query.p)));
+            RTCPointQuery pq;
+            pq.x = static_cast<float>(query.p[0]);
+            pq.y = static_cast<float>(query.p[1]);
+            pq.z = static_cast<float>(query.p[2]);
+            pq.time = 0;
+            pq.radius = roundUp(radius, query.slack);
+            if (warm && last != RTC_INVALID_GEOMETRY_ID)
+            {
+                double d = ng_project_candidate(surface_, static_cast<ng_index>(last),
+                                                query.p, radius, nullptr, nullptr);
+                if (d < radius)
+                {
+                    query.best = d;
+                    query.found = last;
+                    pq.radius = roundUp(d, query.slack);
+                }
+            }
+            RTCPointQueryContext context;
+            rtcInitPointQueryContext(&context);
+            rtcPointQuery(scene_, &pq, &context, closest, &query);
+            if (query.found == RTC_INVALID_GEOMETRY_ID)
+            {
+                ++missed;
+            }
+            out[i] = query.best;
+            last = query.found;
+        }
+        return missed;
+    }
+
+private:
+    struct Query
+    {
+        const EmbreePatchReference *self;
+        const double *p;
+        double best;            // the distance to the nearest patch so far
+        unsigned found;         // that patch
+        double slack;
+    };
+
+    static float roundUp(double d, double slack)
+    {
+        return std::nextafter(static_cast<float>(d + slack), HUGE_VALF);
+    }
+
+    static float outward(double x, int dir)
+    {
+        float f = static_cast<float>(x);
+        return std::nextafter(f, dir < 0 ? -HUGE_VALF : HUGE_VALF);
+    }
+
+    static void bounds(const RTCBoundsFunctionArguments *args)
+    {
+        const EmbreePatchReference *self =
+            static_cast<const EmbreePatchReference *>(args->geometryUserPtr);
+        double lo[3], hi[3];
+        ng_patch_box(self->surface_, static_cast<ng_index>(args->primID), lo, hi);
+        RTCBounds *b = args->bounds_o;
+        b->lower_x = outward(lo[0], -1);
+        b->lower_y = outward(lo[1], -1);
+        b->lower_z = outward(lo[2], -1);
+        b->upper_x = outward(hi[0], 1);
+        b->upper_y = outward(hi[1], 1);
+        b->upper_z = outward(hi[2], 1);
+    }
+
+    static bool closest(RTCPointQueryFunctionArguments *args)
+    {
+        Query *query = static_cast<Query *>(args->userPtr);
+        if (args->primID == query->found)
+        {
+            return false;
+        }
+        double d = ng_project_candidate(query->self->surface_,
+                                        static_cast<ng_index>(args->primID), query->p,
+                                        query->best, nullptr, nullptr);
+        if (!(d < query->best))
+        {
+            return false;
+        }
+        query->best = d;
+        query->found = args->primID;
+        const float radius = roundUp(d, query->slack);
+        if (radius < args->query->radius)
+        {
+            args->query->radius = radius;
+            return true;
+        }
+        return false;
+    }
+
+    std::string error(const char *what) const
+    {
+        char text[128];
+        std::snprintf(text, sizeof text, "%s: Embree error %d", what,
+                      static_cast<int>(rtcGetDeviceError(device_)));
+        return text;
+    }
+
+    const ng_surface *surface_;
+    double extent_ = 0;
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr;
+};
+
 } // namespace
 
+
+extern "C" bench_reference *bench_reference_build_patches(const ng_surface *surface,
+                                                          char *error, size_t error_size)
+{
+    try
+    {
+        return new EmbreePatchReference(surface);
+    }
+    catch (const std::exception &e)
+    {
+        std::snprintf(error, error_size, "Embree over our patches: %s", e.what());
+        return nullptr;
+    }
+}
 
 extern "C" bench_reference *bench_reference_build(bench_engine engine, const double *points,
                                                   size_t n_points, const int32_t *triangles,

@@ -34,6 +34,15 @@ bench_reference *bench_reference_build(bench_engine engine, const double *points
                                        size_t n_triangles, char *error,
                                        size_t error_size);
 
+/* Embree's hierarchy over the patches of surface (kept by the caller): a
+ * user geometry bounded by the patches' control-net boxes, whose point-query
+ * callback projects on each patch it reaches with ng_project_candidate, as
+ * our own search would; distances are then to the surface (Nagata, or the
+ * surface's model).  NULL on failure, with a message. */
+struct ng_surface;
+bench_reference *bench_reference_build_patches(const struct ng_surface *surface,
+                                               char *error, size_t error_size);
+
 /* distances[i]: the distance of queries[3i..3i+2] to the nearest triangle.
  * Embree starts each query with the given radius (> 0) and shrinks it to
  * the best distance found; CGAL takes no radius (its hint comes from the

@@ -747,6 +747,53 @@ static double upper_bound(const search_state *q, ng_index t)
     return sqrt(dist2_at(q->surf, t, s, q->p)) + q->slack;
 }
 
+/* A search for p within radius, nothing found yet: the slack of the
+ * bounds is 16 ulp of the coordinates involved. */
+static void start_search(search_state *q, const ng_surface *surf, const double p[3],
+                         double radius, const ng_project_config *cfg)
+{
+    q->surf = surf;
+    q->p = p;
+    double pl[3];
+    ng_to_local(surf, p, pl);
+    q->lp = ng_local_point_of(surf, pl);
+    q->radius = radius;
+    q->cfg = cfg;
+    q->have = 0;
+    q->tested = 0;
+    q->best_d = radius;
+    q->slack = 16*DBL_EPSILON*(fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2])) + surf->coord);
+}
+
+double ng_project_candidate(const ng_surface *surf, ng_index t, const double p[3],
+                            double best, const ng_project_config *config,
+                            double st[2])
+{
+    ng_project_config def = ng_project_config_default();
+    if (!surf || !p || t < 0 || (size_t)t >= surf->n_tris || !(best > 0))
+    {
+        return HUGE_VAL;
+    }
+    search_state q;
+    start_search(&q, surf, p, best, config ? config : &def);
+    size_t j = (size_t)surf->slot[t];
+    if (!may_beat(&q, ng_patch_bound2(surf, j, &q.lp, best)))
+    {
+        return HUGE_VAL;
+    }
+    project_candidate(&q, &surf->recs[j]);
+    if (!q.have)
+    {
+        return HUGE_VAL;
+    }
+    if (st)
+    {
+        st[0] = q.best.eta;
+        st[1] = q.best.zeta;
+    }
+    return q.best.distance;
+}
+
 static void search(search_state *q)
 {
     if (q->cfg->search == NG_SEARCH_BRUTE_FORCE)
@@ -779,17 +826,7 @@ ng_status ng_project_point(const ng_surface *surf, const double p[3], double rad
     }
 
     search_state q;
-    q.surf = surf;
-    q.p = p;
-    double pl[3];
-    ng_to_local(surf, p, pl);
-    q.lp = ng_local_point_of(surf, pl);
-    q.radius = radius;
-    q.cfg = cfg;
-    q.have = 0;
-    q.tested = 0;
-    q.best_d = radius;
-    q.slack = 16*DBL_EPSILON*(fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2])) + surf->coord);
+    start_search(&q, surf, p, radius, cfg);
 
     /* A warm patch prunes the search from the start by its upper bound (it
      * is then found again in the search, at a distance within the bound);

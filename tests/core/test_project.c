@@ -410,6 +410,42 @@ static void test_bvh_equals_brute_force(void **state)
     ng_shape_free(&m);
 }
 
+static void test_candidate_for_other_hierarchies(void **state)
+{
+    (void)state;
+    /* ng_project_candidate, driven over every patch with the best so far
+     * (as another hierarchy drives it), finds ng_project_point's distance,
+     * and declines a patch that cannot beat the best */
+    ng_shape m = ng_shape_sphere(2, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    unsigned long long rng = 31;
+    double worst = 0;
+    int declined = 0;
+    for (int i = 0; i < 300; ++i)
+    {
+        double p[3];
+        sample_near_sphere(&rng, p);
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, 1.0, -1, NULL, &pr), NG_OK);
+        double best = 1.0;
+        for (size_t t = 0; t < m.n_triangles; ++t)
+        {
+            double st[2];
+            double d = ng_project_candidate(s, (ng_index)t, p, best, NULL, st);
+            best = d < best ? d : best;
+        }
+        worst = fmax(worst, fabs(best - pr.distance));
+        double d = ng_project_candidate(s, pr.patch, p, 0.5*pr.distance, NULL, NULL);
+        declined += d == HUGE_VAL;
+    }
+    REPORT("candidates over every patch: worst distance difference %.1e, %d of 300"
+           " winners declined below half their distance", worst, declined);
+    assert_true(worst == 0);
+    assert_int_equal(declined, 300);
+    ng_surface_destroy(s);
+    ng_shape_free(&m);
+}
+
 static void test_radius_and_warm_start(void **state)
 {
     (void)state;
@@ -499,6 +535,7 @@ int run_project_tests(void)
         cmocka_unit_test(test_warm_start),
         cmocka_unit_test(test_flat_projection_is_exact),
         cmocka_unit_test(test_bvh_equals_brute_force),
+        cmocka_unit_test(test_candidate_for_other_hierarchies),
         cmocka_unit_test(test_radius_and_warm_start),
     };
     return cmocka_run_group_tests_name("project", tests, NULL, NULL);

@@ -101,6 +101,16 @@ ng_status ng_project_on_patch(const ng_surface *surface, ng_index t,
                               const ng_project_config *config,
                               ng_projection *out);
 
+/* One candidate of a search run by another hierarchy (nagataBench drives
+ * it from Embree's): the distance from p to patch t when the patch can come
+ * nearer than best (> 0), as ng_project_point's own search projects a
+ * candidate (the candidate test and lower bounds, then Newton from the flat
+ * closest point), else HUGE_VAL; the point's (eta, zeta) in st when not
+ * NULL.  config NULL means defaults. */
+double ng_project_candidate(const ng_surface *surface, ng_index t, const double p[3],
+                            double best, const ng_project_config *config,
+                            double st[2]);
+
 /* All patches whose control net can come within radius of p, in increasing
  * patch order: writes up to capacity indices to patches and returns the total
  * count (which may exceed capacity).  method selects the hierarchy or the
