@@ -524,6 +524,13 @@ static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test
     }
 }
 
+/* x in single precision, rounded up (a bound stays a bound). */
+static float round_up(double x)
+{
+    float f = (float)x;
+    return f < x ? nextafterf(f, HUGE_VALF) : f;
+}
+
 /* The record of patch t: the figures of the Newton tolerance and of the
  * bound before Newton. */
 static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
@@ -532,7 +539,7 @@ static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
     double cp[10][3];
     int n_cp = ng_patch_net(s, t, cp);
     r->size = s->size[t];
-    r->deviation = deviation(s, t, cp, n_cp);
+    r->deviation = round_up(deviation(s, t, cp, n_cp));
     /* the flat closest point's barycentrics divide by the area: their
      * round-off moves the point along the triangle by about eps (coordinate
      * magnitude) size^2/(2 area), which a sliver turns large */
@@ -551,7 +558,7 @@ static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
     ng_sub(x[2], x[0], ac);
     ng_cross(ab, ac, nn);
     double area2 = ng_norm(nn);
-    r->flat_error = area2 > 0 ? 64*DBL_EPSILON*r->size*r->size/area2 : HUGE_VAL;
+    r->flat_error = round_up(area2 > 0 ? 64*DBL_EPSILON*r->size*r->size/area2 : HUGE_VAL);
 }
 
 ng_status ng_bvh_build(ng_surface *s)

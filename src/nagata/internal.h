@@ -74,8 +74,8 @@ typedef struct ng_patch_rec
 {
     double coord;
     double size;
-    double deviation;
-    double flat_error;
+    float deviation;          /* rounded up */
+    float flat_error;         /* rounded up */
     ng_index tri;
 } ng_patch_rec;
 
@@ -87,7 +87,13 @@ struct ng_surface
     size_t n_points, n_tris, n_edges;
     double *points;           /* 3 per point */
     ng_index *tris;           /* 3 per triangle */
-    double *corner_normals;   /* 9 per triangle: the normal at each corner */
+    double *corner_normals;   /* build only: 9 per triangle, the normal at
+                                 each corner (then held as below) */
+    uint32_t *corner_normal;  /* 3 per triangle: the corner's normal in
+                                 normals[] */
+    double *normals;          /* 3 per distinct corner normal of a point (one
+                                 at a smooth point, one per side of a crease) */
+    size_t n_normals;
     ng_index *tri_edges;      /* 3 per triangle: edge of side k (t_k, t_k+1) */
     ng_index *neighbours;     /* 3 per triangle: across side k, or -1 */
     unsigned char *edge_flags;

@@ -46,6 +46,8 @@ void ng_surface_destroy(ng_surface *s)
     free(s->points);
     free(s->tris);
     free(s->corner_normals);
+    free(s->corner_normal);
+    free(s->normals);
     free(s->tri_edges);
     free(s->neighbours);
     free(s->edge_flags);
@@ -618,6 +620,59 @@ static ng_status allocate_patches(ng_surface *s)
     return NG_OK;
 }
 
+/* Once the patches are built the corner normals serve only
+ * ng_surface_corner_normal: each corner keeps the index of its normal among
+ * the distinct normals of its point (bitwise equal ones shared), about 12
+ * bytes per triangle and 24 per point instead of 72 per triangle. */
+static ng_status compact_corner_normals(ng_surface *s)
+{
+    size_t nc = 3*s->n_tris, n = 0;
+    s->corner_normal = malloc((nc ? nc : 1)*sizeof *s->corner_normal);
+    double *normals = malloc((nc ? nc : 1)*3*sizeof *normals);
+    int64_t *head = malloc((s->n_points ? s->n_points : 1)*sizeof *head);
+    int64_t *next = malloc((nc ? nc : 1)*sizeof *next);
+    if (!s->corner_normal || !normals || !head || !next)
+    {
+        free(normals);
+        free(head);
+        free(next);
+        return NG_ERR_NOMEM;
+    }
+    for (size_t v = 0; v < s->n_points; ++v)
+    {
+        head[v] = -1;
+    }
+    for (size_t c = 0; c < nc; ++c)
+    {
+        const double *nv = s->corner_normals + 3*c;
+        ng_index v = s->tris[c];
+        int64_t j = head[v];
+        while (j >= 0 && memcmp(normals + 3*j, nv, 3*sizeof *nv) != 0)
+        {
+            j = next[j];
+        }
+        if (j < 0)
+        {
+            j = (int64_t)n++;
+            memcpy(normals + 3*j, nv, 3*sizeof *nv);
+            next[j] = head[v];
+            head[v] = j;
+        }
+        s->corner_normal[c] = (uint32_t)j;
+    }
+    free(head);
+    free(next);
+    free(s->corner_normals);
+    s->corner_normals = NULL;
+    s->n_normals = n;
+    s->normals = realloc(normals, (n ? n : 1)*3*sizeof *normals);
+    if (!s->normals)
+    {
+        s->normals = normals;
+    }
+    return NG_OK;
+}
+
 /* The build in its order: edges (strict unless the triangles are to be
  * oriented), the orientation, the corner normals, the patches and the
  * BVH.  Failures name their items in info. */
@@ -637,7 +692,11 @@ static ng_status build_surface(ng_surface *s, const ng_surface_input *in,
         return st;
     }
     ng_build_patches(s);
-    return ng_bvh_build(s);
+    if ((st = ng_bvh_build(s)) != NG_OK)
+    {
+        return st;
+    }
+    return compact_corner_normals(s);
 }
 
 ng_status ng_surface_build(const ng_surface_input *in,
@@ -713,11 +772,12 @@ size_t ng_surface_bytes(const ng_surface *s)
     size_t nt = s->n_tris, np = s->n_points, ne = s->n_edges;
     return sizeof *s
         + np*(3*sizeof(double) + 1)
-        + nt*(3*sizeof(ng_index)*3 + (9 + s->coeff_stride)*sizeof(double)
+        + nt*(3*sizeof(ng_index)*3 + 3*sizeof(uint32_t) + s->coeff_stride*sizeof(double)
               + sizeof(ng_patch_test) + sizeof(ng_patch_rec) + sizeof(ng_index))
         + ne*(1 + 3*sizeof(double))
         + (s->net ? nt*30*sizeof(double) + ne*6*sizeof(double) : 0)
-        + s->n_nodes*sizeof(ng_bvh_node);
+        + s->n_nodes*sizeof(ng_bvh_node)
+        + s->n_normals*3*sizeof(double);
 }
 
 void ng_surface_triangle(const ng_surface *s, ng_index t, ng_index idx[3])
@@ -728,7 +788,8 @@ void ng_surface_triangle(const ng_surface *s, ng_index t, ng_index idx[3])
 void ng_surface_corner_normal(const ng_surface *s, ng_index t, int k,
                               double normal[3])
 {
-    memcpy(normal, s->corner_normals + 9*t + 3*k, 3*sizeof *normal);
+    memcpy(normal, s->normals + 3*(size_t)s->corner_normal[3*(size_t)t + k],
+           3*sizeof *normal);
 }
 
 ng_index ng_surface_neighbour(const ng_surface *s, ng_index t, int k, int *crease)
