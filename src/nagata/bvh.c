@@ -636,8 +636,7 @@ ng_status ng_bvh_build(ng_surface *s)
 static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, double radius)
 {
     double reach = ng_reach(q, radius);
-    float reach_f = (float)reach, box2, sep[4];
-    reach_f = reach_f < reach ? nextafterf(reach_f, HUGE_VALF) : reach_f;
+    float reach_f = (float)(reach*(1 + 0x1p-22)), box2, sep[4]; /* >= reach */
 #if defined(__SSE__)
     __m128 zero = _mm_setzero_ps(), p = _mm_load_ps(q->f);
     __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(r->lo), p),

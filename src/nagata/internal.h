@@ -126,6 +126,19 @@ struct ng_surface
     ng_index *slot;           /* per triangle: its record */
 };
 
+/* ---- scalars: fmin and fmax for numbers known not to be NaN, which the
+ * compiler inlines (it calls libm for fmin's NaN rules) ---- */
+
+static inline double ng_min(double a, double b)
+{
+    return b < a ? b : a;
+}
+
+static inline double ng_max(double a, double b)
+{
+    return b > a ? b : a;
+}
+
 /* ---- vectors ---- */
 
 static inline double ng_dot(const double a[3], const double b[3])
@@ -242,7 +255,7 @@ typedef struct ng_local_point
 static inline ng_local_point ng_local_point_of(const ng_surface *s, const double pl[3])
 {
     ng_local_point q = {{(float)pl[0], (float)pl[1], (float)pl[2], 0}, 0};
-    double m = fmax(fmax(fabs(pl[0]), fabs(pl[1])), fabs(pl[2]));
+    double m = ng_max(ng_max(fabs(pl[0]), fabs(pl[1])), fabs(pl[2]));
     q.margin = 1e-6*(m + s->extent);
     return q;
 }
@@ -292,7 +305,13 @@ static inline void ng_node_dist2(const ng_bvh_node *node, const ng_local_point *
 #endif
 }
 
-/* ---- between the .c files ---- */
+/* ---- between the .c files: not exported from the library (calls among
+ * the core's files are direct, not through the PLT) ---- */
+#pragma GCC visibility push(hidden)
+
+/* patch.c: ng_patch_point, for the core's own calls. */
+void ng_patch_point_at(const ng_surface *s, ng_index t, double eta, double zeta,
+                       double x[3]);
 
 /* normals.c: corner normals (crease-aware, boundary-corrected); needs
  * points, tris, tri_edges, neighbours, edge_flags set. */
@@ -350,5 +369,7 @@ int ng_leaf_candidates(const ng_surface *s, int32_t ref, const ng_local_point *q
 
 /* patch.c: the box of patch t's control net. */
 void ng_net_box(const ng_surface *s, ng_index t, double lo[3], double hi[3]);
+
+#pragma GCC visibility pop
 
 #endif

@@ -672,6 +672,12 @@ int ng_patch_net(const ng_surface *s, ng_index t, double cp[10][3])
 void ng_patch_point(const ng_surface *s, ng_index t, double eta, double zeta,
                     double x[3])
 {
+    ng_patch_point_at(s, t, eta, zeta, x);
+}
+
+void ng_patch_point_at(const ng_surface *s, ng_index t, double eta, double zeta,
+                       double x[3])
+{
     const double *q = s->coeff + s->coeff_stride*t;
     for (int i = 0; i < 3; ++i)
     {
@@ -692,7 +698,7 @@ void ng_patch_derivatives(const ng_surface *s, ng_index t, double eta, double ze
                           ng_patch_eval *out)
 {
     const double *q = s->coeff + s->coeff_stride*t;
-    ng_patch_point(s, t, eta, zeta, out->x);
+    ng_patch_point_at(s, t, eta, zeta, out->x);
     for (int i = 0; i < 3; ++i)
     {
         out->x_eta[i] = q[3 + i] + q[9 + i]*zeta + 2*q[12 + i]*eta;

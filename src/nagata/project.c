@@ -53,10 +53,10 @@ static void clamp_domain(double s[2])
 static double max_step(const double s[2], const double d[2])
 {
     double alpha = 1;
-    if (d[1] < 0) alpha = fmin(alpha, -s[1]/d[1]);            /* zeta >= 0 */
-    if (d[0] > 0) alpha = fmin(alpha, (1 - s[0])/d[0]);       /* eta <= 1 */
+    if (d[1] < 0) alpha = ng_min(alpha, -s[1]/d[1]);            /* zeta >= 0 */
+    if (d[0] > 0) alpha = ng_min(alpha, (1 - s[0])/d[0]);       /* eta <= 1 */
     double gap = s[0] - s[1], rate = d[0] - d[1];             /* eta - zeta >= 0 */
-    if (rate < 0) alpha = fmin(alpha, -gap/rate);
+    if (rate < 0) alpha = ng_min(alpha, -gap/rate);
     return alpha < 0 ? 0 : alpha;
 }
 
@@ -140,7 +140,7 @@ static int newton_direction(const ng_patch_eval *e, const double r[3],
         }
         double tt = ng_dot(t, t);
         double hu = tt + S[0]*u[0]*u[0] + 2*S[1]*u[0]*u[1] + S[2]*u[1]*u[1];
-        hu = fmax(hu, min_curv*tt);
+        hu = ng_max(hu, min_curv*tt);
         double step = -ng_dot(t, r)/hu;
         d[0] = step*u[0];
         d[1] = step*u[1];
@@ -165,13 +165,20 @@ static int newton_direction(const ng_patch_eval *e, const double r[3],
     double m12 = i11*a12;
     double m22 = 1 + i12*a12 + i22*a22;
     (void)a21;
+    /* the smallest eigenvalue is below min_curv when the characteristic
+     * polynomial is negative there, or both eigenvalues are (their mean is
+     * below it): only then is it computed */
     double tr = m11 + m22;
-    double disc = sqrt((m11 - m22)*(m11 - m22) + 4*m12*m12);
-    double min_eig = 0.5*(tr - disc);
-    if (min_eig < min_curv)
+    double at_min = (m11 - min_curv)*(m22 - min_curv) - m12*m12;
+    if (at_min < 0 || tr < 2*min_curv)
     {
-        m11 += min_curv - min_eig;
-        m22 += min_curv - min_eig;
+        double disc = sqrt((m11 - m22)*(m11 - m22) + 4*m12*m12);
+        double min_eig = 0.5*(tr - disc);
+        if (min_eig < min_curv)
+        {
+            m11 += min_curv - min_eig;
+            m22 += min_curv - min_eig;
+        }
     }
     double b1 = -ng_dot(q1, r), b2 = -ng_dot(q2, r);
     double det = m11*m22 - m12*m12;
@@ -185,7 +192,7 @@ static double dist2_at(const ng_surface *surf, ng_index t, const double s[2],
                        const double p[3])
 {
     double x[3], r[3];
-    ng_patch_point(surf, t, s[0], s[1], x);
+    ng_patch_point_at(surf, t, s[0], s[1], x);
     ng_sub(x, p, r);
     return ng_dot(r, r);
 }
@@ -262,7 +269,7 @@ enum
  * corners. */
 static double coord_scale(const ng_patch_rec *r, const double p[3])
 {
-    return fmax(fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2])), r->coord);
+    return ng_max(ng_max(ng_max(fabs(p[0]), fabs(p[1])), fabs(p[2])), r->coord);
 }
 
 /* The convergence tolerance on patch r: step_tol times the patch size plus
@@ -412,7 +419,7 @@ static int newton_iteration(const ng_surface *surf, ng_index t, const double p[3
     s[0] = trial[0];
     s[1] = trial[1];
     *e = at;
-    return ng_norm(move) <= tol ? NG_STEP_CONVERGED : NG_STEP_MOVED;
+    return ng_dot(move, move) <= tol*tol ? NG_STEP_CONVERGED : NG_STEP_MOVED;
 }
 
 /* Newton iterations from s until converged, collapsed or max_iterations;
@@ -762,7 +769,7 @@ static void start_search(search_state *q, const ng_surface *surf, const double p
     q->have = 0;
     q->tested = 0;
     q->best_d = radius;
-    q->slack = 16*DBL_EPSILON*(fmax(fmax(fabs(p[0]), fabs(p[1])), fabs(p[2])) + surf->coord);
+    q->slack = 16*DBL_EPSILON*(ng_max(ng_max(fabs(p[0]), fabs(p[1])), fabs(p[2])) + surf->coord);
 }
 
 double ng_project_candidate(const ng_surface *surf, ng_index t, const double p[3],
