@@ -684,6 +684,12 @@ static inline void prefetch(const ng_surface *surf, int32_t ref)
     {
         __builtin_prefetch(t + b);
     }
+    const char *r = (const char *)(surf->recs + NG_LEAF_FIRST(ref));
+    bytes = (size_t)NG_LEAF_COUNT(ref)*sizeof *surf->recs;
+    for (size_t b = 0; b < bytes; b += 64)
+    {
+        __builtin_prefetch(r + b);
+    }
 }
 
 /* The BVH search: depth-first, nearest child first; each reference is
