@@ -16,11 +16,34 @@
  * (ng_reach) so that no patch the exact test keeps is pruned.  The
  * hierarchy stores no radius: a query pads by its own radius.
  */
+#define _DEFAULT_SOURCE /* posix_memalign, madvise */
 #include <float.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "internal.h"
+
+void *ng_query_alloc(size_t bytes)
+{
+    const size_t huge = (size_t)2 << 20;
+    void *p = NULL;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (bytes >= 2*huge)
+    {
+        size_t rounded = (bytes + huge - 1)/huge*huge;
+        if (posix_memalign(&p, huge, rounded) != 0)
+        {
+            return NULL;
+        }
+        madvise(p, rounded, MADV_HUGEPAGE); /* advice: ignored where refused */
+        return p;
+    }
+#endif
+    return posix_memalign(&p, 64, bytes ? bytes : 1) == 0 ? p : NULL;
+}
 
 #define NG_LEAF_SIZE 4
 #define NG_STACK_DEPTH 128
@@ -403,7 +426,7 @@ static ng_status compact(ng_surface *s, const build_node *b, ng_index *inner_of)
     }
     s->n_nodes = n;
     s->root = 0;
-    s->nodes = aligned_alloc(64, n*sizeof *s->nodes);
+    s->nodes = ng_query_alloc(n*sizeof *s->nodes);
     if (!s->nodes)
     {
         return NG_ERR_NOMEM;
@@ -572,8 +595,8 @@ ng_status ng_bvh_build(ng_surface *s)
     ng_index *order = malloc(nt*sizeof *order);
     build_node *b = malloc(cap*sizeof *b);
     ng_index *inner_of = malloc(cap*sizeof *inner_of);
-    s->tests = malloc(nt*sizeof *s->tests);
-    s->recs = malloc(nt*sizeof *s->recs);
+    s->tests = ng_query_alloc(nt*sizeof *s->tests);
+    s->recs = ng_query_alloc(nt*sizeof *s->recs);
     s->slot = malloc(nt*sizeof *s->slot);
     if (!order || !b || !inner_of || !s->tests || !s->recs || !s->slot)
     {

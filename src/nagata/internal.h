@@ -309,6 +309,14 @@ static inline void ng_node_dist2(const ng_bvh_node *node, const ng_local_point *
  * the core's files are direct, not through the PLT) ---- */
 #pragma GCC visibility push(hidden)
 
+/* bvh.c: memory for an array the queries read at random, freed with
+ * free(): 64-byte aligned and, on Linux, from 2 MiB pages (transparent huge
+ * pages, asked for with madvise) when it spans at least two, so that a
+ * random query misses the TLB far less often (8% on flat queries at 327680
+ * triangles; the last page's unused part, under 2 MiB, is not counted in
+ * ng_surface_bytes); NULL when out of memory. */
+void *ng_query_alloc(size_t bytes);
+
 /* patch.c: ng_patch_point, for the core's own calls. */
 void ng_patch_point_at(const ng_surface *s, ng_index t, double eta, double zeta,
                        double x[3]);

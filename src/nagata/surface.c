@@ -583,8 +583,8 @@ static ng_status copy_input(const ng_surface_input *in, const ng_surface_config 
     s->config = *cfg;
     s->n_points = in->n_points;
     s->n_tris = in->n_triangles;
-    s->points = malloc(3*s->n_points*sizeof *s->points);
-    s->tris = malloc(3*s->n_tris*sizeof *s->tris);
+    s->points = ng_query_alloc(3*s->n_points*sizeof *s->points);
+    s->tris = ng_query_alloc(3*s->n_tris*sizeof *s->tris);
     if (!s->points || !s->tris)
     {
         return NG_ERR_NOMEM;
@@ -600,7 +600,7 @@ static ng_status allocate_patches(ng_surface *s)
 {
     int arc = s->config.model == NG_MODEL_ARC;
     s->coeff_stride = arc ? 30 : 18;
-    s->coeff = malloc(s->coeff_stride*s->n_tris*sizeof *s->coeff);
+    s->coeff = ng_query_alloc(s->coeff_stride*s->n_tris*sizeof *s->coeff);
     if (arc)
     {
         s->edge_h = malloc(6*(s->n_edges ? s->n_edges : 1)*sizeof *s->edge_h);
