@@ -341,8 +341,8 @@ private:
 // boxes (rounded outward to single precision); the point-query callback
 // projects on each patch Embree reaches with ng_project_candidate (our
 // candidate test, lower bounds and Newton), keeps the nearest and shrinks
-// the radius to it.  The answer is the distance only (no normal, gap or
-// foot of the winner, which ours adds).
+// the radius to it; the winner's answer (normal, gap, foot) is then
+// filled by ng_projection_at, as ours fills it.
 class EmbreePatchReference : public bench_reference
 {
 public:
@@ -407,7 +407,7 @@ public:
             if (warm && last != RTC_INVALID_GEOMETRY_ID)
             {
                 double d = ng_project_candidate(surface_, static_cast<ng_index>(last),
-                                                query.p, radius, nullptr, nullptr);
+                                                query.p, radius, nullptr, query.st);
                 if (d < radius)
                 {
                     query.best = d;
@@ -421,8 +421,16 @@ public:
             if (query.found == RTC_INVALID_GEOMETRY_ID)
             {
                 ++missed;
+                out[i] = query.best;
             }
-            out[i] = query.best;
+            else
+            {
+                // the winner's normal, gap and foot, as ours gives them
+                ng_projection answer;
+                ng_projection_at(surface_, static_cast<ng_index>(query.found), query.p,
+                                 query.st, nullptr, &answer);
+                out[i] = answer.distance;
+            }
             last = query.found;
         }
         return missed;
@@ -435,6 +443,7 @@ private:
         const double *p;
         double best;            // the distance to the nearest patch so far
         unsigned found;         // that patch
+        double st[2];           // and its point
         double slack;
     };
 
@@ -471,13 +480,16 @@ private:
         {
             return false;
         }
+        double st[2];
         double d = ng_project_candidate(query->self->surface_,
                                         static_cast<ng_index>(args->primID), query->p,
-                                        query->best, nullptr, nullptr);
+                                        query->best, nullptr, st);
         if (!(d < query->best))
         {
             return false;
         }
+        query->st[0] = st[0];
+        query->st[1] = st[1];
         query->best = d;
         query->found = args->primID;
         const float radius = roundUp(d, query->slack);

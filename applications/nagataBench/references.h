@@ -37,8 +37,9 @@ bench_reference *bench_reference_build(bench_engine engine, const double *points
 /* Embree's hierarchy over the patches of surface (kept by the caller): a
  * user geometry bounded by the patches' control-net boxes, whose point-query
  * callback projects on each patch it reaches with ng_project_candidate, as
- * our own search would; distances are then to the surface (Nagata, or the
- * surface's model).  NULL on failure, with a message. */
+ * our own search would, and whose winner's answer ng_projection_at fills;
+ * distances are then to the surface (Nagata, or the surface's model).  NULL
+ * on failure, with a message. */
 struct ng_surface;
 bench_reference *bench_reference_build_patches(const struct ng_surface *surface,
                                                char *error, size_t error_size);

@@ -807,6 +807,26 @@ double ng_project_candidate(const ng_surface *surf, ng_index t, const double p[3
     return q.best.distance;
 }
 
+ng_status ng_projection_at(const ng_surface *surf, ng_index t, const double p[3],
+                           const double st[2], const ng_project_config *config,
+                           ng_projection *out)
+{
+    ng_project_config def = ng_project_config_default();
+    const ng_project_config *cfg = config ? config : &def;
+    if (!surf || !p || !st || !out || t < 0 || (size_t)t >= surf->n_tris)
+    {
+        return NG_ERR_INVALID;
+    }
+    double s[2] = {st[0], st[1]}, roundoff;
+    const ng_patch_rec *r = &surf->recs[surf->slot[t]];
+    finish(surf, t, s, p, patch_tolerance(r, p, cfg->step_tol, &roundoff), out);
+    out->status = NG_OK;
+    out->iterations = 0;
+    out->patches_tested = 0;
+    out->collapsed = 0;
+    return NG_OK;
+}
+
 static void search(search_state *q)
 {
     if (q->cfg->search == NG_SEARCH_BRUTE_FORCE)

@@ -427,18 +427,32 @@ static void test_candidate_for_other_hierarchies(void **state)
         sample_near_sphere(&rng, p);
         ng_projection pr;
         assert_int_equal(ng_project_point(s, p, 1.0, -1, NULL, &pr), NG_OK);
-        double best = 1.0;
+        double best = 1.0, best_st[2] = {0, 0};
+        ng_index winner = -1;
         for (size_t t = 0; t < m.n_triangles; ++t)
         {
             double st[2];
             double d = ng_project_candidate(s, (ng_index)t, p, best, NULL, st);
-            best = d < best ? d : best;
+            if (d < best)
+            {
+                best = d;
+                winner = (ng_index)t;
+                best_st[0] = st[0];
+                best_st[1] = st[1];
+            }
         }
         worst = fmax(worst, fabs(best - pr.distance));
+        /* the winner's answer as ng_project_point gives it */
+        ng_projection at;
+        assert_int_equal(ng_projection_at(s, winner, p, best_st, NULL, &at), NG_OK);
+        worst = fmax(worst, fabs(at.gap - pr.gap));
+        worst = fmax(worst, fabs(at.normal[0] - pr.normal[0]) + fabs(at.normal[1] - pr.normal[1])
+                            + fabs(at.normal[2] - pr.normal[2]));
+        assert_int_equal(at.foot, pr.foot);
         double d = ng_project_candidate(s, pr.patch, p, 0.5*pr.distance, NULL, NULL);
         declined += d == HUGE_VAL;
     }
-    REPORT("candidates over every patch: worst distance difference %.1e, %d of 300"
+    REPORT("candidates over every patch: worst distance, gap or normal difference %.1e, %d of 300"
            " winners declined below half their distance", worst, declined);
     assert_true(worst == 0);
     assert_int_equal(declined, 300);

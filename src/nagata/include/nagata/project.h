@@ -111,6 +111,15 @@ double ng_project_candidate(const ng_surface *surface, ng_index t, const double 
                             double best, const ng_project_config *config,
                             double st[2]);
 
+/* The answer for p at the point st = (eta, zeta) of patch t, as
+ * ng_project_point fills it for its winner (point, normal, distance, gap,
+ * foot, beyond_boundary; status NG_OK, no iterations or patches counted):
+ * for the winner of a search run with ng_project_candidate.  NG_ERR_INVALID
+ * for a patch out of range. */
+ng_status ng_projection_at(const ng_surface *surface, ng_index t, const double p[3],
+                           const double st[2], const ng_project_config *config,
+                           ng_projection *out);
+
 /* All patches whose control net can come within radius of p, in increasing
  * patch order: writes up to capacity indices to patches and returns the total
  * count (which may exceed capacity).  method selects the hierarchy or the
