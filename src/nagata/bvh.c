@@ -652,8 +652,10 @@ ng_status ng_bvh_build(ng_surface *s)
  * along a.  In single precision, the four axes at once where SSE is
  * there: the distances are within q->margin of the exact ones, and the
  * stored axes unit and orthogonal to single precision, so the radius is
- * widened by the margin and 1e-6 of itself, and the bound narrowed as
- * much.  Returns the squared bound, or -1 when the test separates the
+ * widened by the margin and 1e-6 of itself, and the slab bound narrowed
+ * by 1e-6; the bound is not lowered by the margin here: a caller compares
+ * it with its distance widened by q->margin.  Returns the squared bound,
+ * or -1 when the test separates the
  * patch from the ball.
  */
 static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, double radius)
@@ -710,8 +712,7 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
     float e = sep[1] > sep[2] ? sep[1] : sep[2];
     e = sep[3] > e ? sep[3] : e;
     double slab2 = ((double)sep[0]*sep[0] + (double)e*e)*(1 - 2e-6);
-    double b = sqrt(slab2 > box2 ? slab2 : box2) - q->margin;
-    return b > 0 ? b*b : 0;
+    return slab2 > box2 ? slab2 : box2;
 }
 
 int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius)

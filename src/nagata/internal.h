@@ -364,12 +364,15 @@ ng_status ng_bvh_build(ng_surface *s);
 int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius);
 
 /* The same test, and a lower bound on the distance from the point q to the
- * patch: the squared bound, or -1 when the patch cannot come within radius. */
+ * patch, less q->margin: the square of the bound plus the margin (compare
+ * it with a distance widened by q->margin), or -1 when the patch cannot
+ * come within radius. */
 double ng_patch_bound2(const ng_surface *s, size_t j, const ng_local_point *q,
                        double radius);
 
 /* The candidates of leaf ref that pass the test at radius with a squared
- * bound at most limit2, nearest bound first, for the point q: their
+ * bound (as ng_patch_bound2's) at most limit2, nearest bound first, for
+ * the point q: their
  * offsets from the leaf's first record in idx, their squared bounds in
  * bound2; returns the count. */
 int ng_leaf_candidates(const ng_surface *s, int32_t ref, const ng_local_point *q,

@@ -612,11 +612,12 @@ static void project_candidate(search_state *q, const ng_patch_rec *r)
     }
 }
 
-/* Whether a squared lower bound b2 (-1: separated) leaves the patch able
- * to beat the best so far, to the round-off of the coordinates. */
+/* Whether a squared lower bound b2 of ng_patch_bound2 (-1: separated)
+ * leaves the patch able to beat the best so far, to the round-off of the
+ * coordinates and the margin of the single-precision bound. */
 static int may_beat(const search_state *q, double b2)
 {
-    double d = q->best_d + q->slack;
+    double d = q->best_d + q->slack + q->lp.margin;
     return b2 >= 0 && b2 <= d*d;
 }
 
@@ -645,7 +646,7 @@ static void search_leaf(search_state *q, int32_t ref)
 {
     const ng_patch_rec *r = q->surf->recs + NG_LEAF_FIRST(ref);
     int idx[8];
-    double bound2[8], d = q->best_d + q->slack;
+    double bound2[8], d = q->best_d + q->slack + q->lp.margin;
     int n = ng_leaf_candidates(q->surf, ref, &q->lp, q->best_d, d*d, idx, bound2);
     for (int k = 0; k < n; ++k)
     {
