@@ -10,9 +10,10 @@
  * binary tree is collapsed into NG_WIDTH-wide nodes, each holding its
  * children's boxes (two cache lines, single precision in a frame local to
  * the surface, rounded outward, laid out so that one query tests the four
- * at once); the patch tests (box and separating axes, single precision,
- * four lanes) and records follow the leaf order, so a leaf's patches are
- * contiguous.  Single-precision distances are widened by a margin
+ * at once); the patch tests (box in single precision, separating axes
+ * as 16-bit integers, four lanes) and records follow the leaf order, so a
+ * leaf's patches are contiguous.  Single-precision distances are widened
+ * by a margin
  * (ng_reach) so that no patch the exact test keeps is pruned.  The
  * hierarchy stores no radius: a query pads by its own radius.
  */
@@ -532,7 +533,7 @@ static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test
         double rounded[3];
         for (int i = 0; i < 3; ++i)
         {
-            r->axis[i][a] = (float)axis[a][i];
+            r->axis[i][a] = (int16_t)lround(NG_AXIS_SCALE*axis[a][i]);
             rounded[i] = r->axis[i][a];
         }
         double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -542,8 +543,8 @@ static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test
             lo = x < lo ? x : lo;
             hi = x > hi ? x : hi;
         }
-        r->axis_lo[a] = outward(lo, pad, -1);
-        r->axis_hi[a] = outward(hi, pad, 1);
+        r->axis_lo[a] = outward(lo, NG_AXIS_SCALE*pad, -1);
+        r->axis_hi[a] = outward(hi, NG_AXIS_SCALE*pad, 1);
     }
 }
 
@@ -660,12 +661,15 @@ ng_status ng_bvh_build(ng_surface *s)
  */
 static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, double radius)
 {
+    /* an integer axis u has |u| = NG_AXIS_SCALE (1 +- 3e-5), its components
+     * rounded: a separation along it is divided by the largest |u| */
+    const double unit = NG_AXIS_SCALE*(1 + 1e-4);
     double reach = ng_reach(q, radius);
-    float reach_f = (float)(reach*(1 + 0x1p-22)), box2, sep[4]; /* >= reach */
-#if defined(__SSE__)
+    float reach_u = (float)(reach*unit*(1 + 0x1p-22)), box2, sep[4]; /* >= reach |u| */
+#if defined(__SSE2__)
     __m128 zero = _mm_setzero_ps(), p = _mm_load_ps(q->f);
-    __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(r->lo), p),
-                                     _mm_sub_ps(p, _mm_load_ps(r->hi))), zero);
+    __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(r->lo), p),
+                                     _mm_sub_ps(p, _mm_loadu_ps(r->hi))), zero);
     __m128 d2 = _mm_mul_ps(d, d);
     float lanes[4];
     _mm_storeu_ps(lanes, d2);
@@ -674,12 +678,17 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
     {
         return -1;
     }
-    __m128 pc = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(q->f[0]), _mm_load_ps(r->axis[0])),
-                                      _mm_mul_ps(_mm_set1_ps(q->f[1]), _mm_load_ps(r->axis[1]))),
-                           _mm_mul_ps(_mm_set1_ps(q->f[2]), _mm_load_ps(r->axis[2])));
-    __m128 s = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(r->axis_lo), pc),
-                                     _mm_sub_ps(pc, _mm_load_ps(r->axis_hi))), zero);
-    if (_mm_movemask_ps(_mm_cmpgt_ps(s, _mm_set1_ps(reach_f))))
+    __m128i xy = _mm_loadu_si128((const __m128i *)r->axis[0]);
+    __m128i zz = _mm_loadl_epi64((const __m128i *)r->axis[2]);
+    __m128 ux = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(xy, xy), 16));
+    __m128 uy = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpackhi_epi16(xy, xy), 16));
+    __m128 uz = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(zz, zz), 16));
+    __m128 pc = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(q->f[0]), ux),
+                                      _mm_mul_ps(_mm_set1_ps(q->f[1]), uy)),
+                           _mm_mul_ps(_mm_set1_ps(q->f[2]), uz));
+    __m128 s = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(r->axis_lo), pc),
+                                     _mm_sub_ps(pc, _mm_loadu_ps(r->axis_hi))), zero);
+    if (_mm_movemask_ps(_mm_cmpgt_ps(s, _mm_set1_ps(reach_u))))
     {
         return -1;
     }
@@ -699,11 +708,12 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
     }
     for (int a = 0; a < 4; ++a)
     {
-        float pc = q->f[0]*r->axis[0][a] + q->f[1]*r->axis[1][a] + q->f[2]*r->axis[2][a];
+        float pc = q->f[0]*(float)r->axis[0][a] + q->f[1]*(float)r->axis[1][a]
+                 + q->f[2]*(float)r->axis[2][a];
         float below = r->axis_lo[a] - pc, above = pc - r->axis_hi[a];
         float d = below > above ? below : above;
         sep[a] = d > 0 ? d : 0;
-        if (sep[a] > reach_f)
+        if (sep[a] > reach_u)
         {
             return -1;
         }
@@ -711,7 +721,8 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
 #endif
     float e = sep[1] > sep[2] ? sep[1] : sep[2];
     e = sep[3] > e ? sep[3] : e;
-    double slab2 = ((double)sep[0]*sep[0] + (double)e*e)*(1 - 2e-6);
+    /* the integer axes are orthogonal to 1e-4 */
+    double slab2 = ((double)sep[0]*sep[0] + (double)e*e)*((1 - 2e-4)/(unit*unit));
     return slab2 > box2 ? slab2 : box2;
 }
 

@@ -8,7 +8,9 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#if defined(__SSE__)
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#elif defined(__SSE__)
 #include <xmmintrin.h>
 #endif
 
@@ -50,18 +52,20 @@ typedef struct ng_bvh_node
 #define NG_QUERY_STACK 512
 
 /* What the candidate test reads of one patch, in hierarchy (leaf) order,
- * in single precision in the surface's local frame (coordinates minus
- * s->origin): its control-net box, rounded outward; the separating axes
- * of the test (the flat triangle's normal, then its three in-plane edge
- * normals), each rounded to single precision, with the control net's
- * interval along each, computed in double on the rounded axis and rounded
- * outward.  112 bytes, laid out for four lanes: a leaf's tests are read
- * together, the records only for the patches that pass. */
+ * in the surface's local frame (coordinates minus s->origin): its
+ * control-net box in single precision, rounded outward; the separating
+ * axes of the test (the flat triangle's normal, then its three in-plane
+ * edge normals), each as integers of NG_AXIS_SCALE per unit, with the
+ * control net's interval along each (in those units), computed in double
+ * on the integer axis and rounded outward to single precision.  88 bytes,
+ * laid out for four lanes: a leaf's tests are read together, the records
+ * only for the patches that pass. */
+#define NG_AXIS_SCALE 32767
 typedef struct ng_patch_test
 {
-    _Alignas(16) float lo[4], hi[4];  /* box; the fourth lane -inf, +inf */
-    float axis[3][4];                 /* component, then axis */
+    float lo[4], hi[4];               /* box; the fourth lane -inf, +inf */
     float axis_lo[4], axis_hi[4];
+    int16_t axis[3][4];               /* component, then axis */
 } ng_patch_test;
 
 /* What a query reads of a patch that passed the test, in the same order
