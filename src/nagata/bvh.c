@@ -361,6 +361,7 @@ static void fill_node(const ng_surface *s, const build_node *b, size_t i,
             node->lo[a][c] = HUGE_VALF;
             node->hi[a][c] = -HUGE_VALF;
         }
+        node->child[c] = NG_LEAF_REF(0, 0); /* an empty leaf, should a query reach it */
     }
     for (int c = 0; c < n; ++c)
     {

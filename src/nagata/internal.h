@@ -38,7 +38,7 @@ enum ng_edge_flag
  * by axis then child, in single precision in the surface's local frame
  * (coordinates minus s->origin, rounded outward), and their references; an
  * unused slot has an empty box (lo = +inf, hi = -inf), which no query
- * reaches.  128 bytes, two cache lines. */
+ * reaches, and an empty leaf as its reference.  128 bytes, two cache lines. */
 #define NG_WIDTH 4
 typedef struct ng_bvh_node
 {
@@ -258,9 +258,18 @@ typedef struct ng_local_point
 
 static inline ng_local_point ng_local_point_of(const ng_surface *s, const double pl[3])
 {
-    ng_local_point q = {{(float)pl[0], (float)pl[1], (float)pl[2], 0}, 0};
+    /* beyond 1e18 (whose squares single precision still holds) a point is
+     * clamped and its margin made infinite: every box and test then passes
+     * and the exact projections decide */
+    const double big = 1e18;
+    ng_local_point q;
+    for (int i = 0; i < 3; ++i)
+    {
+        q.f[i] = (float)(pl[i] < -big ? -big : (pl[i] > big ? big : pl[i]));
+    }
+    q.f[3] = 0;
     double m = ng_max(ng_max(fabs(pl[0]), fabs(pl[1])), fabs(pl[2]));
-    q.margin = 1e-6*(m + s->extent);
+    q.margin = m > big ? HUGE_VAL : 1e-6*(m + s->extent);
     return q;
 }
 

@@ -460,6 +460,32 @@ static void test_candidate_for_other_hierarchies(void **state)
     ng_shape_free(&m);
 }
 
+static void test_far_beyond_single_precision(void **state)
+{
+    (void)state;
+    /* points far beyond the hierarchy's single precision (1e20 and 1e39
+     * from a unit sphere, the latter past FLT_MAX) with an unbounded radius:
+     * a patch is still found, at |p| to double precision (every patch is
+     * that far to round-off there, so which one wins, and its gap's sign,
+     * are round-off) */
+    ng_shape m = ng_shape_sphere(2, 1.0);
+    ng_surface *s = test_build(&m, NG_MODEL_NAGATA, NG_NORMALS_ANGLE);
+    double worst = 0;
+    const double far[2] = {1e20, 1e39};
+    for (int i = 0; i < 2; ++i)
+    {
+        double p[3] = {far[i]*0.6, far[i]*0.0, far[i]*0.8};
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, HUGE_VAL, -1, NULL, &pr), NG_OK);
+        worst = fmax(worst, fabs(pr.distance - far[i])/far[i]);
+        assert_true(pr.patch >= 0 && isfinite(pr.gap));
+    }
+    REPORT("points at 1e20 and 1e39: distance within %.1e of |p| (relative)", worst);
+    assert_true(worst < 1e-15);
+    ng_surface_destroy(s);
+    ng_shape_free(&m);
+}
+
 static void test_radius_and_warm_start(void **state)
 {
     (void)state;
@@ -550,6 +576,7 @@ int run_project_tests(void)
         cmocka_unit_test(test_flat_projection_is_exact),
         cmocka_unit_test(test_bvh_equals_brute_force),
         cmocka_unit_test(test_candidate_for_other_hierarchies),
+        cmocka_unit_test(test_far_beyond_single_precision),
         cmocka_unit_test(test_radius_and_warm_start),
     };
     return cmocka_run_group_tests_name("project", tests, NULL, NULL);
