@@ -185,6 +185,30 @@ RTCDevice sharedDevice()
     return holder.device;
 }
 
+// Embree's hierarchy and query point are single precision: a radius is
+// rounded up by slack, a few single-precision units of the coordinates
+// (querySlack), so that nothing nearer than the best found is culled.
+float roundUp(double d, double slack)
+{
+    return std::nextafter(static_cast<float>(d + slack), HUGE_VALF);
+}
+
+double querySlack(const double p[3], double extent)
+{
+    return 4*FLT_EPSILON*(extent + std::sqrt(dot(p, p)));
+}
+
+RTCPointQuery pointQuery(const double p[3], double radius, double slack)
+{
+    RTCPointQuery pq;
+    pq.x = static_cast<float>(p[0]);
+    pq.y = static_cast<float>(p[1]);
+    pq.z = static_cast<float>(p[2]);
+    pq.time = 0;
+    pq.radius = roundUp(radius, slack);
+    return pq;
+}
+
 class EmbreeReference : public bench_reference
 {
 public:
@@ -247,15 +271,8 @@ public:
             query.p = q + 3*i;
             query.best_dist2 = HUGE_VAL;
             query.best = RTC_INVALID_GEOMETRY_ID;
-            // coordinates rounded to single precision move the boxes and
-            // the query point by up to half a unit of |x| each
-            query.slack = 4*FLT_EPSILON*(extent_ + std::sqrt(dot(query.p, query.p)));
-            RTCPointQuery pq;
-            pq.x = static_cast<float>(query.p[0]);
-            pq.y = static_cast<float>(query.p[1]);
-            pq.z = static_cast<float>(query.p[2]);
-            pq.time = 0;
-            pq.radius = roundUp(radius, query.slack);
+            query.slack = querySlack(query.p, extent_);
+            RTCPointQuery pq = pointQuery(query.p, radius, query.slack);
             if (warm && last != RTC_INVALID_GEOMETRY_ID)
             {
                 query.best = last;
@@ -293,11 +310,6 @@ private:
     {
         const int32_t *v = &triangles_[3*static_cast<size_t>(t)];
         return triangleDist2(p, &points_[3*v[0]], &points_[3*v[1]], &points_[3*v[2]]);
-    }
-
-    static float roundUp(double d, double slack)
-    {
-        return std::nextafter(static_cast<float>(d + slack), HUGE_VALF);
     }
 
     // The point-query callback: double distance to the triangle, the
@@ -397,13 +409,8 @@ public:
             query.p = q + 3*i;
             query.best = radius;
             query.found = RTC_INVALID_GEOMETRY_ID;
-            query.slack = 4*FLT_EPSILON*(extent_ + std::sqrt(dot(query.p, query.p)));
-            RTCPointQuery pq;
-            pq.x = static_cast<float>(query.p[0]);
-            pq.y = static_cast<float>(query.p[1]);
-            pq.z = static_cast<float>(query.p[2]);
-            pq.time = 0;
-            pq.radius = roundUp(radius, query.slack);
+            query.slack = querySlack(query.p, extent_);
+            RTCPointQuery pq = pointQuery(query.p, radius, query.slack);
             if (warm && last != RTC_INVALID_GEOMETRY_ID)
             {
                 double d = ng_project_candidate(surface_, static_cast<ng_index>(last),
@@ -446,11 +453,6 @@ private:
         double st[2];           // and its point
         double slack;
     };
-
-    static float roundUp(double d, double slack)
-    {
-        return std::nextafter(static_cast<float>(d + slack), HUGE_VALF);
-    }
 
     static float outward(double x, int dir)
     {
