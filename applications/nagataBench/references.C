@@ -209,13 +209,13 @@ RTCPointQuery pointQuery(const double p[3], double radius, double slack)
     return pq;
 }
 
-class EmbreeReference : public bench_reference
+// What both Embree references hold: the process's device, their scene
+// (released with them), and the largest coordinate magnitude of what it
+// holds (of the query slack).
+class EmbreeScene : public bench_reference
 {
-public:
-    EmbreeReference(const double *x, size_t np, const int32_t *tri, size_t nt)
-    :
-        points_(x, x + 3*np),
-        triangles_(tri, tri + 3*nt)
+protected:
+    EmbreeScene()
     {
         device_ = sharedDevice();
         if (!device_)
@@ -223,6 +223,47 @@ public:
             throw std::runtime_error("rtcNewDevice failed");
         }
         scene_ = rtcNewScene(device_);
+    }
+
+    ~EmbreeScene() override
+    {
+        if (scene_) rtcReleaseScene(scene_);
+    }
+
+    // Attach geometry g (released) and commit the scene.
+    void commit(RTCGeometry g)
+    {
+        rtcCommitGeometry(g);
+        rtcAttachGeometry(scene_, g);
+        rtcReleaseGeometry(g);
+        rtcCommitScene(scene_);
+        if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
+        {
+            throw std::runtime_error(error("rtcCommitScene"));
+        }
+    }
+
+    std::string error(const char *what) const
+    {
+        char text[128];
+        std::snprintf(text, sizeof text, "%s: Embree error %d", what,
+                      static_cast<int>(rtcGetDeviceError(device_)));
+        return text;
+    }
+
+    double extent_ = 0;
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr;
+};
+
+class EmbreeReference : public EmbreeScene
+{
+public:
+    EmbreeReference(const double *x, size_t np, const int32_t *tri, size_t nt)
+    :
+        points_(x, x + 3*np),
+        triangles_(tri, tri + 3*nt)
+    {
         RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
         float *v = static_cast<float *>(rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3*sizeof(float), np));
@@ -244,19 +285,7 @@ public:
             idx[i] = static_cast<unsigned>(tri[i]);
         }
         extent_ = extent;
-        rtcCommitGeometry(g);
-        rtcAttachGeometry(scene_, g);
-        rtcReleaseGeometry(g);
-        rtcCommitScene(scene_);
-        if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
-        {
-            throw std::runtime_error(error("rtcCommitScene"));
-        }
-    }
-
-    ~EmbreeReference() override
-    {
-        if (scene_) rtcReleaseScene(scene_);
+        commit(g);
     }
 
     long distances(const double *q, long n, double radius, int warm,
@@ -333,19 +362,8 @@ private:
         return false;
     }
 
-    std::string error(const char *what) const
-    {
-        char text[128];
-        std::snprintf(text, sizeof text, "%s: Embree error %d", what,
-                      static_cast<int>(rtcGetDeviceError(device_)));
-        return text;
-    }
-
     std::vector<double> points_;
     std::vector<int32_t> triangles_;
-    double extent_ = 0;
-    RTCDevice device_ = nullptr;
-    RTCScene scene_ = nullptr;
 };
 
 // Embree's hierarchy over the patches of a surface of ours: one user
@@ -355,32 +373,19 @@ private:
 // candidate test, lower bounds and Newton), keeps the nearest and shrinks
 // the radius to it; the winner's answer (normal, gap, foot) is then
 // filled by ng_projection_at, as ours fills it.
-class EmbreePatchReference : public bench_reference
+class EmbreePatchReference : public EmbreeScene
 {
 public:
     explicit EmbreePatchReference(const ng_surface *s)
     :
         surface_(s)
     {
-        device_ = sharedDevice();
-        if (!device_)
-        {
-            throw std::runtime_error("rtcNewDevice failed");
-        }
         size_t nt = ng_surface_n_triangles(s);
-        scene_ = rtcNewScene(device_);
         RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
         rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(nt));
         rtcSetGeometryUserData(g, this);
         rtcSetGeometryBoundsFunction(g, bounds, this);
-        rtcCommitGeometry(g);
-        rtcAttachGeometry(scene_, g);
-        rtcReleaseGeometry(g);
-        rtcCommitScene(scene_);
-        if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
-        {
-            throw std::runtime_error(error("rtcCommitScene"));
-        }
+        commit(g);
         for (size_t t = 0; t < nt; ++t)
         {
             double lo[3], hi[3];
@@ -390,11 +395,6 @@ public:
                 extent_ = std::max(extent_, std::max(std::fabs(lo[i]), std::fabs(hi[i])));
             }
         }
-    }
-
-    ~EmbreePatchReference() override
-    {
-        if (scene_) rtcReleaseScene(scene_);
     }
 
     long distances(const double *q, long n, double radius, int warm,
@@ -503,18 +503,7 @@ private:
         return false;
     }
 
-    std::string error(const char *what) const
-    {
-        char text[128];
-        std::snprintf(text, sizeof text, "%s: Embree error %d", what,
-                      static_cast<int>(rtcGetDeviceError(device_)));
-        return text;
-    }
-
     const ng_surface *surface_;
-    double extent_ = 0;
-    RTCDevice device_ = nullptr;
-    RTCScene scene_ = nullptr;
 };
 
 } // namespace
