@@ -727,14 +727,6 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
     return slab2 > box2 ? slab2 : box2;
 }
 
-int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius)
-{
-    double pl[3];
-    ng_to_local(s, p, pl);
-    ng_local_point q = ng_local_point_of(s, pl);
-    return patch_bound2(&s->tests[j], &q, radius) >= 0;
-}
-
 double ng_patch_bound2(const ng_surface *s, size_t j, const ng_local_point *q,
                        double radius)
 {

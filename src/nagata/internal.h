@@ -371,15 +371,12 @@ static inline void ng_to_local(const ng_surface *s, const double p[3], double pl
 
 ng_status ng_bvh_build(ng_surface *s);
 
-/* The paper's candidate test, shared by both search paths: the box of
- * patch record j (in leaf order) within radius of p and no separating axis
- * between its control net and the ball. */
-int ng_patch_may_touch(const ng_surface *s, size_t j, const double p[3], double radius);
-
-/* The same test, and a lower bound on the distance from the point q to the
- * patch, less q->margin: the square of the bound plus the margin (compare
- * it with a distance widened by q->margin), or -1 when the patch cannot
- * come within radius. */
+/* The paper's candidate test, shared by both search paths (the box of
+ * patch record j, in leaf order, within radius of q and no separating axis
+ * between its control net and the ball): -1 when the patch cannot come
+ * within radius, else the square of a lower bound on the distance from q
+ * to the patch plus q->margin (compare it with a distance widened by
+ * q->margin). */
 double ng_patch_bound2(const ng_surface *s, size_t j, const ng_local_point *q,
                        double radius);
 
