@@ -514,8 +514,11 @@ static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test
         r->lo[i] = outward(s->boxes[6*t + i] - s->origin[i], pad, -1);
         r->hi[i] = outward(s->boxes[6*t + 3 + i] - s->origin[i], pad, 1);
     }
-    r->lo[3] = -HUGE_VALF;
-    r->hi[3] = HUGE_VALF;
+    for (int k = 0; k < 3; ++k)
+    {
+        r->corner[k] = s->tris[3*(size_t)t + k];
+    }
+    r->tri = t;
     for (int k = 0; k < n_cp; ++k)
     {
         ng_to_local(s, cp[k], cp[k]);
@@ -560,24 +563,24 @@ static float round_up(double x)
  * bound before Newton. */
 static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
 {
-    r->tri = t;
     double cp[10][3];
     int n_cp = ng_patch_net(s, t, cp);
-    r->size = s->size[t];
+    r->size = round_up(s->size[t]);
     r->deviation = round_up(deviation(s, t, cp, n_cp));
     /* the flat closest point's barycentrics divide by the area: their
      * round-off moves the point along the triangle by about eps (coordinate
      * magnitude) size^2/(2 area), which a sliver turns large */
     const double *x[3];
     ng_corners(s, t, x);
-    r->coord = 0;
+    double coord = 0;
     for (int k = 0; k < 3; ++k)
     {
         for (int i = 0; i < 3; ++i)
         {
-            r->coord = fmax(r->coord, fabs(x[k][i]));
+            coord = fmax(coord, fabs(x[k][i]));
         }
     }
+    r->coord = round_up(coord);
     double ab[3], ac[3], nn[3];
     ng_sub(x[1], x[0], ab);
     ng_sub(x[2], x[0], ac);
@@ -815,7 +818,7 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
         {
             if (patch_bound2(&s->tests[j], &lp, radius) >= 0)
             {
-                if (count < capacity) patches[count] = s->recs[j].tri;
+                if (count < capacity) patches[count] = s->tests[j].tri;
                 ++count;
             }
         }

@@ -57,30 +57,33 @@ typedef struct ng_bvh_node
  * axes of the test (the flat triangle's normal, then its three in-plane
  * edge normals), each as integers of NG_AXIS_SCALE per unit, with the
  * control net's interval along each (in those units), computed in double
- * on the integer axis and rounded outward to single precision.  88 bytes,
- * laid out for four lanes: a leaf's tests are read together, the records
- * only for the patches that pass. */
+ * on the integer axis and rounded outward to single precision; then what a
+ * patch that passes needs first: its corners' points and its triangle (so
+ * that its corners load with no miss in between).  96 bytes, laid out for
+ * four lanes (the box's fourth lane is the next field, not summed): a
+ * leaf's tests are read together. */
 #define NG_AXIS_SCALE 32767
 typedef struct ng_patch_test
 {
-    float lo[4], hi[4];               /* box; the fourth lane -inf, +inf */
+    float lo[3], hi[3];               /* box */
     float axis_lo[4], axis_hi[4];
     int16_t axis[3][4];               /* component, then axis */
+    ng_index corner[3];
+    ng_index tri;
 } ng_patch_test;
 
-/* What a query reads of a patch that passed the test, in the same order
- * (the flat triangle's corners come from points and tris): the largest
+/* What Newton and the bound before it read of a curved patch that passed
+ * the test, in the same order, rounded up to single precision: the largest
  * magnitude of the corners' coordinates and the patch size (of the Newton
  * tolerance); the patch's largest distance from its flat triangle and the
- * relative error of the flat closest point (the bound before Newton); and
- * the triangle it belongs to. */
+ * relative error of the flat closest point.  16 bytes; flat queries read
+ * only the winner's. */
 typedef struct ng_patch_rec
 {
-    double coord;
-    double size;
-    float deviation;          /* rounded up */
-    float flat_error;         /* rounded up */
-    ng_index tri;
+    float coord;
+    float size;
+    float deviation;
+    float flat_error;
 } ng_patch_rec;
 
 struct ng_surface
@@ -353,6 +356,15 @@ static inline void ng_corners(const ng_surface *s, ng_index t, const double *x[3
     x[0] = s->points + 3*(size_t)v[0];
     x[1] = s->points + 3*(size_t)v[1];
     x[2] = s->points + 3*(size_t)v[2];
+}
+
+/* The corners of the patch of test r. */
+static inline void ng_test_corners(const ng_surface *s, const ng_patch_test *r,
+                                   const double *x[3])
+{
+    x[0] = s->points + 3*(size_t)r->corner[0];
+    x[1] = s->points + 3*(size_t)r->corner[1];
+    x[2] = s->points + 3*(size_t)r->corner[2];
 }
 
 /* patch.c: the unit normal (flip applied) and the longest edge of

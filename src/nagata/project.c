@@ -546,6 +546,7 @@ typedef struct search_state
     double radius;
     const ng_project_config *cfg;
     ng_projection best, trial;
+    size_t best_j;            /* the best's test and record */
     int have, tested;
     double best_d, slack;
 } search_state;
@@ -563,8 +564,32 @@ static double flat_distance(const double *x[3], const double p[3], const double 
     return ng_norm(d);
 }
 
+/* Start loading the cache lines of bytes (> 0) from start: one every 64
+ * bytes and the last one's. */
+static inline void prefetch_lines(const void *start, size_t bytes)
+{
+    const char *c = start;
+    for (size_t b = 0; b < bytes; b += 64)
+    {
+        __builtin_prefetch(c + b);
+    }
+    __builtin_prefetch(c + bytes - 1);
+}
+
+/* Start loading what finishing the answer on patch tri (test and record
+ * j) reads, while the search goes on: its record, its coefficients, its
+ * neighbours and its corners' boundary flags (through tris). */
+static inline void prefetch_finish(const ng_surface *surf, size_t j, ng_index tri)
+{
+    __builtin_prefetch(&surf->recs[j]);
+    prefetch_lines(surf->coeff + surf->coeff_stride*(size_t)tri,
+                   surf->coeff_stride*sizeof *surf->coeff);
+    __builtin_prefetch(surf->neighbours + 3*(size_t)tri);
+    __builtin_prefetch(surf->tris + 3*(size_t)tri);
+}
+
 /*
- * Project on the patch of record r: from the flat triangle's closest point,
+ * Project on the patch of test and record j: from the flat triangle's closest point,
  * Newton on a curved patch, nothing more on a flat one (the flat point is
  * exact); keep it when it beats the best so far.  Before Newton, a second
  * lower bound: the patch lies within r->deviation of its flat triangle, so
@@ -572,24 +597,26 @@ static double flat_distance(const double *x[3], const double p[3], const double 
  * closest point's own round-off (r->flat_error relative to the coordinates'
  * magnitude): a patch it puts beyond the best so far is not projected on.
  */
-static void project_candidate(search_state *q, const ng_patch_rec *r)
+static void project_candidate(search_state *q, size_t j)
 {
     const double *p = q->p;
+    const ng_patch_test *test = &q->surf->tests[j];
     ng_projection *tr = &q->trial;
     double s[2];
     const double *x[3];
-    ng_corners(q->surf, r->tri, x);
+    ng_test_corners(q->surf, test, x);
     flat_closest(x[0], x[1], x[2], p, s);
     tr->status = NG_OK;
     tr->iterations = 0;
     tr->collapsed = 0;
-    tr->patch = r->tri;
+    tr->patch = test->tri;
     if (q->surf->config.model == NG_MODEL_FLAT)
     {
         tr->distance = flat_distance(x, p, s);
     }
     else
     {
+        const ng_patch_rec *r = &q->surf->recs[j];
         if (r->deviation > 0)
         {
             double error = r->flat_error*(coord_scale(r, p) + r->size);
@@ -599,13 +626,19 @@ static void project_candidate(search_state *q, const ng_patch_rec *r)
             }
         }
         double roundoff, tol = patch_tolerance(r, p, q->cfg->step_tol, &roundoff);
-        tr->distance = sqrt(newton_on_patch(q->surf, r->tri, p, q->cfg, roundoff, tol, s, tr));
+        tr->distance = sqrt(newton_on_patch(q->surf, test->tri, p, q->cfg, roundoff, tol,
+                                            s, tr));
     }
     tr->eta = s[0];
     tr->zeta = s[1];
     ++q->tested;
     if (beats(tr, q->radius, q->have, &q->best))
     {
+        if (q->surf->config.model == NG_MODEL_FLAT)
+        {
+            prefetch_finish(q->surf, j, test->tri); /* Newton has read them */
+        }
+        q->best_j = j;
         q->best = *tr;
         q->best_d = tr->collapsed ? q->radius : tr->distance;
         q->have = 1;
@@ -632,7 +665,7 @@ static void search_brute_force(search_state *q)
         ng_index j = surf->slot[t];
         if (may_beat(q, ng_patch_bound2(surf, (size_t)j, &q->lp, q->best_d)))
         {
-            project_candidate(q, &surf->recs[j]);
+            project_candidate(q, (size_t)j);
         }
     }
 }
@@ -644,7 +677,8 @@ static void search_brute_force(search_state *q)
  */
 static void search_leaf(search_state *q, int32_t ref)
 {
-    const ng_patch_rec *r = q->surf->recs + NG_LEAF_FIRST(ref);
+    size_t first = (size_t)NG_LEAF_FIRST(ref);
+    const ng_patch_test *r = q->surf->tests + first;
     int idx[8];
     double bound2[8], d = q->best_d + q->slack + q->lp.margin;
     int n = ng_leaf_candidates(q->surf, ref, &q->lp, q->best_d, d*d, idx, bound2);
@@ -652,17 +686,16 @@ static void search_leaf(search_state *q, int32_t ref)
     {
         /* the corners of every candidate start loading before the first
          * is projected */
-        const ng_index *v = q->surf->tris + 3*(size_t)r[idx[k]].tri;
         for (int c = 0; c < 3; ++c)
         {
-            __builtin_prefetch(q->surf->points + 3*(size_t)v[c]);
+            __builtin_prefetch(q->surf->points + 3*(size_t)r[idx[k]].corner[c]);
         }
     }
     for (int k = 0; k < n; ++k)
     {
         if (may_beat(q, bound2[k]))
         {
-            project_candidate(q, &r[idx[k]]);
+            project_candidate(q, first + (size_t)idx[k]);
         }
     }
 }
@@ -675,21 +708,15 @@ static inline void prefetch(const ng_surface *surf, int32_t ref)
 {
     if (ref >= 0)
     {
-        __builtin_prefetch(&surf->nodes[ref]);
+        __builtin_prefetch(&surf->nodes[ref]);       /* 128 bytes, aligned */
         __builtin_prefetch((const char *)&surf->nodes[ref] + 64);
         return;
     }
-    const char *t = (const char *)(surf->tests + NG_LEAF_FIRST(ref));
-    size_t bytes = (size_t)NG_LEAF_COUNT(ref)*sizeof *surf->tests;
-    for (size_t b = 0; b < bytes; b += 64)
+    size_t count = (size_t)NG_LEAF_COUNT(ref);
+    prefetch_lines(surf->tests + NG_LEAF_FIRST(ref), count*sizeof *surf->tests);
+    if (surf->config.model != NG_MODEL_FLAT) /* flat candidates read no record */
     {
-        __builtin_prefetch(t + b);
-    }
-    const char *r = (const char *)(surf->recs + NG_LEAF_FIRST(ref));
-    bytes = (size_t)NG_LEAF_COUNT(ref)*sizeof *surf->recs;
-    for (size_t b = 0; b < bytes; b += 64)
-    {
-        __builtin_prefetch(r + b);
+        prefetch_lines(surf->recs + NG_LEAF_FIRST(ref), count*sizeof *surf->recs);
     }
 }
 
@@ -795,7 +822,7 @@ double ng_project_candidate(const ng_surface *surf, ng_index t, const double p[3
     {
         return HUGE_VAL;
     }
-    project_candidate(&q, &surf->recs[j]);
+    project_candidate(&q, j);
     if (!q.have)
     {
         return HUGE_VAL;
@@ -891,7 +918,7 @@ ng_status ng_project_point(const ng_surface *surf, const double p[3], double rad
         return NG_NOT_FOUND;
     }
     double s[2] = {q.best.eta, q.best.zeta}, roundoff;
-    const ng_patch_rec *r = &surf->recs[surf->slot[q.best.patch]];
+    const ng_patch_rec *r = &surf->recs[q.best_j];
     finish(surf, q.best.patch, s, p, patch_tolerance(r, p, cfg->step_tol, &roundoff), out);
     out->status = q.best.status;
     out->iterations = q.best.iterations;
