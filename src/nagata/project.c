@@ -111,41 +111,20 @@ static void flat_closest(const double a[3], const double b[3], const double c[3]
 }
 
 /*
- * Newton direction in the free subspace.  With J = [x_eta x_zeta] = QR
- * (Gram-Schmidt) and S_ab = r.x_ab, the Hessian is H = R^T M R with
+ * The 2D Newton direction d from S_ab = r.x_ab on a distorted
+ * parametrisation.  With J = [x_eta x_zeta] = QR (Gram-Schmidt) the Hessian
+ * is H = R^T M R with
  *     M = I + R^-T S R^-1   (I - gap * shape operator, in an orthonormal
  *                            tangent basis: well conditioned even on slivers)
  * and g = R^T Q^T r, so the step is s = -R^-1 M^-1 Q^T r: the physical move
- * Q y is accurate however distorted the parametrisation.  M is shifted where
- * its smallest eigenvalue is below min_curv (beyond focal points it is
- * negative: Levenberg); a larger min_curv would also damp the exact Newton
- * steps near focal points, where M is small but positive, and turn their
- * quadratic convergence linear.  With one active bound, the 1D Newton step
- * along that edge.  Returns 1, with d = 0, where the parametrisation has
- * collapsed (x_zeta parallel to x_eta, or x_eta zero: no 2D step), else 0.
+ * Q y is accurate however distorted the parametrisation.  M is shifted
+ * where its smallest eigenvalue is below min_curv.  Returns 1, with d = 0,
+ * where the parametrisation has collapsed (x_zeta parallel to x_eta, or
+ * x_eta zero), else 0.
  */
-static int newton_direction(const ng_patch_eval *e, const double r[3],
-                            const int active[3], int n_active, double d[2])
+static int distorted_direction(const ng_patch_eval *e, const double r[3],
+                               const double S[3], double min_curv, double d[2])
 {
-    const double min_curv = 1e-3;
-    double S[3] = {ng_dot(r, e->x_eta_eta), ng_dot(r, e->x_eta_zeta),
-                   ng_dot(r, e->x_zeta_zeta)};
-    if (n_active == 1)
-    {
-        const double *u = along[active[0] ? 0 : (active[1] ? 1 : 2)];
-        double t[3];
-        for (int i = 0; i < 3; ++i)
-        {
-            t[i] = u[0]*e->x_eta[i] + u[1]*e->x_zeta[i];
-        }
-        double tt = ng_dot(t, t);
-        double hu = tt + S[0]*u[0]*u[0] + 2*S[1]*u[0]*u[1] + S[2]*u[1]*u[1];
-        hu = ng_max(hu, min_curv*tt);
-        double step = -ng_dot(t, r)/hu;
-        d[0] = step*u[0];
-        d[1] = step*u[1];
-        return 0;
-    }
     double q1[3], q2[3];
     memcpy(q1, e->x_eta, sizeof q1);
     double r11 = ng_normalise(q1);
@@ -185,6 +164,78 @@ static int newton_direction(const ng_patch_eval *e, const double r[3],
     double y1 = (m22*b1 - m12*b2)/det, y2 = (m11*b2 - m12*b1)/det;
     d[0] = i11*y1 + i12*y2;
     d[1] = i22*y2;
+    return 0;
+}
+
+/*
+ * Newton direction in the free subspace.  With S_ab = r.x_ab and the metric
+ * G = J^T J of J = [x_eta x_zeta], the Hessian is H = G + S and the step
+ * solves H d = -g, g = J^T r.  The eigenvalues of the pencil (H, G) are
+ * those of M = I - gap * shape operator in an orthonormal tangent basis;
+ * where the smallest is below min_curv (beyond focal points it is negative)
+ * H is shifted by a multiple of G until it is min_curv (Levenberg); a
+ * larger min_curv would also damp the exact Newton steps near focal points,
+ * where M is small but positive, and turn their quadratic convergence
+ * linear.  Solving with H squares the condition number of J's columns
+ * scaled to unit length (Cramer's rule is indifferent to their lengths):
+ * where they are nearly parallel (G's determinant below 1e-8 of its
+ * diagonal's product, an angle below 1e-4) the step is taken through J's QR
+ * factors instead (distorted_direction), which stay accurate on slivers.
+ * With one active bound, the 1D Newton step along that edge.  Returns 1,
+ * with d = 0, where the parametrisation has collapsed (x_zeta parallel to
+ * x_eta, or x_eta zero: no 2D step), else 0.
+ */
+static int newton_direction(const ng_patch_eval *e, const double r[3],
+                            const int active[3], int n_active, double d[2])
+{
+    const double min_curv = 1e-3;
+    double S[3] = {ng_dot(r, e->x_eta_eta), ng_dot(r, e->x_eta_zeta),
+                   ng_dot(r, e->x_zeta_zeta)};
+    if (n_active == 1)
+    {
+        const double *u = along[active[0] ? 0 : (active[1] ? 1 : 2)];
+        double t[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            t[i] = u[0]*e->x_eta[i] + u[1]*e->x_zeta[i];
+        }
+        double tt = ng_dot(t, t);
+        double hu = tt + S[0]*u[0]*u[0] + 2*S[1]*u[0]*u[1] + S[2]*u[1]*u[1];
+        hu = ng_max(hu, min_curv*tt);
+        double step = -ng_dot(t, r)/hu;
+        d[0] = step*u[0];
+        d[1] = step*u[1];
+        return 0;
+    }
+    double g11 = ng_dot(e->x_eta, e->x_eta), g12 = ng_dot(e->x_eta, e->x_zeta);
+    double g22 = ng_dot(e->x_zeta, e->x_zeta), det_g = g11*g22 - g12*g12;
+    if (!(det_g > 1e-8*g11*g22))
+    {
+        return distorted_direction(e, r, S, min_curv, d);
+    }
+    double h11 = g11 + S[0], h12 = g12 + S[1], h22 = g22 + S[2];
+    /* the smallest eigenvalue is below min_curv when H - min_curv G is not
+     * positive definite (its determinant, or its trace against G^-1,
+     * negative); only then is it computed, from the pencil's
+     * characteristic polynomial det_g l^2 - b l + det H */
+    double a11 = h11 - min_curv*g11, a12 = h12 - min_curv*g12, a22 = h22 - min_curv*g22;
+    if (a11*a22 - a12*a12 < 0 || g22*a11 - 2*g12*a12 + g11*a22 < 0)
+    {
+        double b = g11*h22 + g22*h11 - 2*g12*h12, det_h = h11*h22 - h12*h12;
+        double disc = sqrt(ng_max(b*b - 4*det_g*det_h, 0));
+        double min_eig = (b - disc)/(2*det_g);
+        if (min_eig < min_curv)
+        {
+            double shift = min_curv - min_eig;
+            h11 += shift*g11;
+            h12 += shift*g12;
+            h22 += shift*g22;
+        }
+    }
+    double b1 = -ng_dot(e->x_eta, r), b2 = -ng_dot(e->x_zeta, r);
+    double inv = 1/(h11*h22 - h12*h12);
+    d[0] = (h22*b1 - h12*b2)*inv;
+    d[1] = (h11*b2 - h12*b1)*inv;
     return 0;
 }
 
