@@ -496,10 +496,11 @@ static double deviation(const ng_surface *s, ng_index t, double cp[10][3], int n
 }
 
 /*
- * The test data of patch t: its box, and the separating axes of the
- * paper's test between the control net's convex hull, which contains the
- * patch, and a ball: the flat triangle's normal and its three in-plane edge
- * normals (the coordinate axes are the box test), with the hull's interval
+ * The test data of patch t: the separating axes of the paper's test
+ * between the control net's convex hull, which contains the patch, and a
+ * ball: the flat triangle's normal and its three in-plane edge normals
+ * (the coordinate axes, the box test, are left to the leaf's box: these
+ * four prune nearly all the box would), with the hull's interval
  * [min cp.a, max cp.a] along each.  In the local frame, in single
  * precision: each axis is rounded first, and the interval is that of the
  * rounded axis (computed in double, then rounded outward), so the test on
@@ -509,11 +510,6 @@ static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test
 {
     double cp[10][3];
     int n_cp = ng_patch_net(s, t, cp);
-    for (int i = 0; i < 3; ++i)
-    {
-        r->lo[i] = outward(s->boxes[6*t + i] - s->origin[i], pad, -1);
-        r->hi[i] = outward(s->boxes[6*t + 3 + i] - s->origin[i], pad, 1);
-    }
     for (int k = 0; k < 3; ++k)
     {
         r->corner[k] = s->tris[3*(size_t)t + k];
@@ -646,15 +642,14 @@ ng_status ng_bvh_build(ng_surface *s)
 
 /*
  * The paper's test and a lower bound on the distance from p (q in the
- * local frame) to the patch.  The test: the axis-aligned box of the patch
- * (its control net) within radius of p, then the separating-axis theorem
+ * local frame) to the patch.  The test: the separating-axis theorem
  * between the control net's hull and the ball B(p, radius) on the test's
- * axes: the ball projects onto an axis a inside p.a -+ radius |a|.  The
- * bound: the hull lies in its box and, for each edge axis e, in the
- * intersection of its slabs along the normal n and along e, which are
- * orthogonal, so the distance to the hull is at least the box distance and
- * sqrt(s_n^2 + s_e^2), s_a the distance of p.a from the hull's interval
- * along a.  In single precision, the four axes at once where SSE is
+ * axes (the axis-aligned box of the patch is the leaf's): the ball
+ * projects onto an axis a inside p.a -+ radius |a|.  The bound: the hull
+ * lies, for each edge axis e, in the intersection of its slabs along the
+ * normal n and along e, which are orthogonal, so the distance to the hull
+ * is at least sqrt(s_n^2 + s_e^2), s_a the distance of p.a from the hull's
+ * interval along a.  In single precision, the four axes at once where SSE is
  * there: the distances are within q->margin of the exact ones, and the
  * stored axes unit and orthogonal to single precision, so the radius is
  * widened by the margin and 1e-6 of itself, and the slab bound narrowed
@@ -669,19 +664,9 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
      * rounded: a separation along it is divided by the largest |u| */
     const double unit = NG_AXIS_SCALE*(1 + 1e-4);
     double reach = ng_reach(q, radius);
-    float reach_u = (float)(reach*unit*(1 + 0x1p-22)), box2, sep[4]; /* >= reach |u| */
+    float reach_u = (float)(reach*unit*(1 + 0x1p-22)), sep[4]; /* >= reach |u| */
 #if defined(__SSE2__)
-    __m128 zero = _mm_setzero_ps(), p = _mm_load_ps(q->f);
-    __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(r->lo), p),
-                                     _mm_sub_ps(p, _mm_loadu_ps(r->hi))), zero);
-    __m128 d2 = _mm_mul_ps(d, d);
-    float lanes[4];
-    _mm_storeu_ps(lanes, d2);
-    box2 = lanes[0] + lanes[1] + lanes[2];
-    if (box2 > reach*reach)
-    {
-        return -1;
-    }
+    __m128 zero = _mm_setzero_ps();
     __m128i xy = _mm_loadu_si128((const __m128i *)r->axis[0]);
     __m128i zz = _mm_loadl_epi64((const __m128i *)r->axis[2]);
     __m128 ux = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(xy, xy), 16));
@@ -698,18 +683,6 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
     }
     _mm_storeu_ps(sep, s);
 #else
-    box2 = 0;
-    for (int i = 0; i < 3; ++i)
-    {
-        float below = r->lo[i] - q->f[i], above = q->f[i] - r->hi[i];
-        float d = below > above ? below : above;
-        d = d > 0 ? d : 0;
-        box2 += d*d;
-    }
-    if (box2 > reach*reach)
-    {
-        return -1;
-    }
     for (int a = 0; a < 4; ++a)
     {
         float pc = q->f[0]*(float)r->axis[0][a] + q->f[1]*(float)r->axis[1][a]
@@ -726,8 +699,7 @@ static double patch_bound2(const ng_patch_test *r, const ng_local_point *q, doub
     float e = sep[1] > sep[2] ? sep[1] : sep[2];
     e = sep[3] > e ? sep[3] : e;
     /* the integer axes are orthogonal to 1e-4 */
-    double slab2 = ((double)sep[0]*sep[0] + (double)e*e)*((1 - 2e-4)/(unit*unit));
-    return slab2 > box2 ? slab2 : box2;
+    return ((double)sep[0]*sep[0] + (double)e*e)*((1 - 2e-4)/(unit*unit));
 }
 
 double ng_patch_bound2(const ng_surface *s, size_t j, const ng_local_point *q,
@@ -771,6 +743,61 @@ static int compare_index(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+void ng_each_leaf(const ng_surface *s, const ng_local_point *q,
+                  void (*visit)(void *ctx, int32_t ref, float d2), void *ctx)
+{
+    if (s->root < 0)
+    {
+        visit(ctx, s->root, 0); /* a root leaf has no box: the search takes it */
+        return;
+    }
+    for (size_t k = 0; k < s->n_nodes; ++k)
+    {
+        const ng_bvh_node *node = &s->nodes[k];
+        float d2[NG_WIDTH];
+        ng_node_dist2(node, q, d2);
+        for (int c = 0; c < NG_WIDTH; ++c)
+        {
+            if (node->child[c] < 0 && NG_LEAF_COUNT(node->child[c]) > 0)
+            {
+                visit(ctx, node->child[c], d2[c]);
+            }
+        }
+    }
+}
+
+/* ng_query_patches by brute force: every leaf within reach, each patch of
+ * it that passes the test. */
+typedef struct query_state
+{
+    const ng_surface *s;
+    const ng_local_point *q;
+    double radius, reach2;
+    ng_index *patches;
+    size_t capacity, count;
+} query_state;
+
+static void query_leaf(void *ctx, int32_t ref, float d2)
+{
+    query_state *qs = ctx;
+    if (d2 > qs->reach2)
+    {
+        return;
+    }
+    size_t first = (size_t)NG_LEAF_FIRST(ref);
+    for (size_t j = first; j < first + (size_t)NG_LEAF_COUNT(ref); ++j)
+    {
+        if (patch_bound2(&qs->s->tests[j], qs->q, qs->radius) >= 0)
+        {
+            if (qs->count < qs->capacity) qs->patches[qs->count] = qs->s->tests[j].tri;
+            ++qs->count;
+        }
+    }
+}
+
+static size_t query_bvh(const ng_surface *s, const ng_local_point *q, double radius,
+                        double reach, ng_index *patches, size_t capacity);
+
 size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
                         ng_search_method method, ng_index *patches,
                         size_t capacity)
@@ -779,20 +806,31 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
     double pl[3];
     ng_to_local(s, p, pl);
     ng_local_point lp = ng_local_point_of(s, pl);
+    double reach = ng_reach(&lp, radius);
     if (method == NG_SEARCH_BRUTE_FORCE)
     {
-        for (size_t t = 0; t < s->n_tris; ++t)
-        {
-            if (patch_bound2(&s->tests[s->slot[t]], &lp, radius) >= 0)
-            {
-                if (count < capacity) patches[count] = (ng_index)t;
-                ++count;
-            }
-        }
-        return count;
+        query_state qs = {s, &lp, radius, reach*reach, patches, capacity, 0};
+        ng_each_leaf(s, &lp, query_leaf, &qs);
+        count = qs.count;
     }
+    else
+    {
+        count = query_bvh(s, &lp, radius, reach, patches, capacity);
+    }
+    size_t n = count < capacity ? count : capacity;
+    if (n > 1)
+    {
+        qsort(patches, n, sizeof *patches, compare_index);
+    }
+    return count;
+}
 
-    double reach = ng_reach(&lp, radius);
+/* ng_query_patches through the hierarchy. */
+static size_t query_bvh(const ng_surface *s, const ng_local_point *q, double radius,
+                        double reach, ng_index *patches, size_t capacity)
+{
+    size_t count = 0;
+    const ng_local_point lp = *q;
     int32_t stack[NG_QUERY_STACK];
     size_t depth = 0;
     stack[depth++] = s->root; /* its box is tested by its node */
@@ -822,11 +860,6 @@ size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
                 ++count;
             }
         }
-    }
-    size_t n = count < capacity ? count : capacity;
-    if (n > 1)
-    {
-        qsort(patches, n, sizeof *patches, compare_index);
     }
     return count;
 }

@@ -52,20 +52,17 @@ typedef struct ng_bvh_node
 #define NG_QUERY_STACK 512
 
 /* What the candidate test reads of one patch, in hierarchy (leaf) order,
- * in the surface's local frame (coordinates minus s->origin): its
- * control-net box in single precision, rounded outward; the separating
- * axes of the test (the flat triangle's normal, then its three in-plane
- * edge normals), each as integers of NG_AXIS_SCALE per unit, with the
- * control net's interval along each (in those units), computed in double
- * on the integer axis and rounded outward to single precision; then what a
- * patch that passes needs first: its corners' points and its triangle (so
- * that its corners load with no miss in between).  96 bytes, laid out for
- * four lanes (the box's fourth lane is the next field, not summed): a
- * leaf's tests are read together. */
+ * in the surface's local frame (coordinates minus s->origin): the
+ * separating axes of the test (the flat triangle's normal, then its three
+ * in-plane edge normals), each as integers of NG_AXIS_SCALE per unit, with
+ * the control net's interval along each (in those units), computed in
+ * double on the integer axis and rounded outward to single precision, laid
+ * out for four lanes; then what a patch that passes needs first: its
+ * corners' points and its triangle (so that its corners load with no miss
+ * in between).  72 bytes: a leaf's tests are read together. */
 #define NG_AXIS_SCALE 32767
 typedef struct ng_patch_test
 {
-    float lo[3], hi[3];               /* box */
     float axis_lo[4], axis_hi[4];
     int16_t axis[3][4];               /* component, then axis */
     ng_index corner[3];
@@ -391,6 +388,15 @@ ng_status ng_bvh_build(ng_surface *s);
  * q->margin). */
 double ng_patch_bound2(const ng_surface *s, size_t j, const ng_local_point *q,
                        double radius);
+
+/* The brute-force order: every leaf of the hierarchy, in the nodes' order,
+ * with the squared distance from q to its box as ng_node_dist2 gives it (a
+ * root leaf, which has no box, at 0): a patch is a candidate when its
+ * leaf's box and its own test come within reach, so this visits the
+ * hierarchy's candidates without its pruning by inner nodes (whose boxes
+ * hold their leaves', to the same rounding). */
+void ng_each_leaf(const ng_surface *s, const ng_local_point *q,
+                  void (*visit)(void *ctx, int32_t ref, float d2), void *ctx);
 
 /* The candidates of leaf ref that pass the test at radius with a squared
  * bound (as ng_patch_bound2's) at most limit2, nearest bound first, for

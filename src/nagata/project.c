@@ -52,6 +52,11 @@ static void clamp_domain(double s[2])
 /* Largest alpha in [0, 1] with s + alpha*d inside the domain (ratio test). */
 static double max_step(const double s[2], const double d[2])
 {
+    double eta = s[0] + d[0], zeta = s[1] + d[1];
+    if (zeta >= 0 && eta <= 1 && eta - zeta >= 0)
+    {
+        return 1; /* the full step stays inside: no ratio to take */
+    }
     double alpha = 1;
     if (d[1] < 0) alpha = ng_min(alpha, -s[1]/d[1]);            /* zeta >= 0 */
     if (d[0] > 0) alpha = ng_min(alpha, (1 - s[0])/d[0]);       /* eta <= 1 */
@@ -394,9 +399,10 @@ static int free_direction(const ng_patch_eval *e, const double r[3], const doubl
  * next iteration's, which most steps take). */
 static void armijo_step(const ng_surface *surf, ng_index t, const double p[3],
                         const double s[2], const double d[2], double alpha,
-                        double slope, double f0, double allowance, double trial[2],
+                        double slope, double f0, double roundoff, double trial[2],
                         ng_patch_eval *at)
 {
+    double allowance = -1; /* |r| roundoff + roundoff^2, r at s: when needed */
     int half = 0;
     for (; half < 60; ++half)
     {
@@ -415,7 +421,18 @@ static void armijo_step(const ng_surface *surf, ng_index t, const double p[3],
         {
             f = 0.5*dist2_at(surf, t, trial, p);
         }
-        if (f <= f0 + 1e-4*alpha*slope + allowance)
+        /* the allowance is not negative: f <= base decides it already
+         * where it holds */
+        double base = f0 + 1e-4*alpha*slope;
+        if (f <= base)
+        {
+            break;
+        }
+        if (allowance < 0)
+        {
+            allowance = sqrt(2*f0)*roundoff + roundoff*roundoff;
+        }
+        if (f <= base + allowance)
         {
             break;
         }
@@ -428,12 +445,13 @@ static void armijo_step(const ng_surface *surf, ng_index t, const double p[3],
 }
 
 /* One iteration of the constrained Newton method of ng_project_on_patch
- * from s (updated in place), whose point and derivatives are in *e (updated
- * to the new s): active bounds, the direction in the free subspace, the
- * line search, and the physical length of the move compared with tol.
- * Returns an NG_STEP_ outcome. */
+ * from s (updated in place), whose point and derivatives are in *e (those
+ * of the new s in *next when it moved): active bounds, the direction in the
+ * free subspace, the line search, and the physical length of the move
+ * compared with tol.  Returns an NG_STEP_ outcome. */
 static int newton_iteration(const ng_surface *surf, ng_index t, const double p[3],
-                            double roundoff, double tol, double s[2], ng_patch_eval *e)
+                            double roundoff, double tol, double s[2],
+                            const ng_patch_eval *e, ng_patch_eval *next)
 {
     double r[3];
     ng_sub(e->x, p, r);
@@ -458,10 +476,8 @@ static int newton_iteration(const ng_surface *surf, ng_index t, const double p[3
         return NG_STEP_STATIONARY; /* no descent left: stationary to round-off */
     }
     double f0 = 0.5*ng_dot(r, r);
-    double allowance = ng_norm(r)*roundoff + roundoff*roundoff;
     double trial[2];
-    ng_patch_eval at;
-    armijo_step(surf, t, p, s, d, alpha, slope, f0, allowance, trial, &at);
+    armijo_step(surf, t, p, s, d, alpha, slope, f0, roundoff, trial, next);
     double move[3];
     for (int i = 0; i < 3; ++i)
     {
@@ -469,7 +485,6 @@ static int newton_iteration(const ng_surface *surf, ng_index t, const double p[3
     }
     s[0] = trial[0];
     s[1] = trial[1];
-    *e = at;
     return ng_dot(move, move) <= tol*tol ? NG_STEP_CONVERGED : NG_STEP_MOVED;
 }
 
@@ -482,11 +497,17 @@ static double newton_on_patch(const ng_surface *surf, ng_index t, const double p
                               double tol, double s[2], ng_projection *out)
 {
     int converged = 0, it = 0;
-    ng_patch_eval e;
-    ng_patch_derivatives(surf, t, s[0], s[1], &e);
+    ng_patch_eval evals[2], *e = &evals[0], *next = &evals[1];
+    ng_patch_derivatives(surf, t, s[0], s[1], e);
     for (; it < cfg->max_iterations && !converged; ++it)
     {
-        int step = newton_iteration(surf, t, p, roundoff, tol, s, &e);
+        int step = newton_iteration(surf, t, p, roundoff, tol, s, e, next);
+        if (step == NG_STEP_MOVED || step == NG_STEP_CONVERGED)
+        {
+            ng_patch_eval *moved = next;
+            next = e;
+            e = moved;
+        }
         if (step == NG_STEP_STATIONARY)
         {
             converged = 1;
@@ -505,7 +526,7 @@ static double newton_on_patch(const ng_surface *surf, ng_index t, const double p
         out->status = NG_ERR_MAXITER;
     }
     double r[3];
-    ng_sub(e.x, p, r);
+    ng_sub(e->x, p, r);
     return ng_dot(r, r);
 }
 
@@ -705,20 +726,31 @@ static int may_beat(const search_state *q, double b2)
     return b2 >= 0 && b2 <= d*d;
 }
 
-/* The paper's search: every patch whose box and separating axes come
- * within the radius, projected on unless its lower bound exceeds the best
- * distance so far. */
-static void search_brute_force(search_state *q)
+/* The paper's search: every patch whose box (its leaf's) and separating
+ * axes come within the radius, projected on unless its lower bound exceeds
+ * the best distance so far (ng_each_leaf's order, no pruning by the
+ * hierarchy's inner nodes). */
+static void brute_force_leaf(void *ctx, int32_t ref, float d2)
 {
-    const ng_surface *surf = q->surf;
-    for (size_t t = 0; t < surf->n_tris; ++t)
+    search_state *q = ctx;
+    double reach = ng_reach(&q->lp, q->best_d);
+    if (d2 > reach*reach)
     {
-        ng_index j = surf->slot[t];
-        if (may_beat(q, ng_patch_bound2(surf, (size_t)j, &q->lp, q->best_d)))
+        return;
+    }
+    size_t first = (size_t)NG_LEAF_FIRST(ref);
+    for (size_t j = first; j < first + (size_t)NG_LEAF_COUNT(ref); ++j)
+    {
+        if (may_beat(q, ng_patch_bound2(q->surf, j, &q->lp, q->best_d)))
         {
-            project_candidate(q, (size_t)j);
+            project_candidate(q, j);
         }
     }
+}
+
+static void search_brute_force(search_state *q)
+{
+    ng_each_leaf(q->surf, &q->lp, brute_force_leaf, q);
 }
 
 /*

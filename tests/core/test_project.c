@@ -70,6 +70,8 @@ static sweep_result project_sweep(const ng_surface *s, exact_gap gap, double r,
         iters += pr.iterations;
         res.max_iterations = pr.iterations > res.max_iterations ? pr.iterations
                                                                  : res.max_iterations;
+        /* the foot lies on its patch: 0 <= zeta <= eta <= 1 */
+        assert_true(pr.zeta >= 0 && pr.zeta <= pr.eta && pr.eta <= 1);
         double d[3];
         for (int k = 0; k < 3; ++k) d[k] = p[k] - pr.point[k];
         double dist = norm3(d);
