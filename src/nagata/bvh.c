@@ -10,9 +10,9 @@
  * binary tree is collapsed into NG_WIDTH-wide nodes, each holding its
  * children's boxes (two cache lines, single precision in a frame local to
  * the surface, rounded outward, laid out so that one query tests the four
- * at once); the patch tests (box in single precision, separating axes
- * as 16-bit integers, four lanes) and records follow the leaf order, so a
- * leaf's patches are contiguous.  Single-precision distances are widened
+ * at once); the patch tests (separating axes as 16-bit integers, four
+ * lanes, and the corners' points; a patch's box is its leaf's) and
+ * records follow the leaf order, so a leaf's patches are contiguous.  Single-precision distances are widened
  * by a margin
  * (ng_reach) so that no patch the exact test keeps is pruned.  The
  * hierarchy stores no radius: a query pads by its own radius.
@@ -548,12 +548,7 @@ static void fill_test(const ng_surface *s, ng_index t, double pad, ng_patch_test
     }
 }
 
-/* x in single precision, rounded up (a bound stays a bound). */
-static float round_up(double x)
-{
-    float f = (float)x;
-    return f < x ? nextafterf(f, HUGE_VALF) : f;
-}
+
 
 /* The record of patch t: the figures of the Newton tolerance and of the
  * bound before Newton. */
@@ -561,28 +556,19 @@ static void fill_rec(const ng_surface *s, ng_index t, ng_patch_rec *r)
 {
     double cp[10][3];
     int n_cp = ng_patch_net(s, t, cp);
-    r->size = round_up(s->size[t]);
-    r->deviation = round_up(deviation(s, t, cp, n_cp));
+    const double *x[3];
+    ng_corners(s, t, x);
+    ng_rec_scales(x, &r->coord, &r->size);
+    r->deviation = ng_round_up(deviation(s, t, cp, n_cp));
     /* the flat closest point's barycentrics divide by the area: their
      * round-off moves the point along the triangle by about eps (coordinate
      * magnitude) size^2/(2 area), which a sliver turns large */
-    const double *x[3];
-    ng_corners(s, t, x);
-    double coord = 0;
-    for (int k = 0; k < 3; ++k)
-    {
-        for (int i = 0; i < 3; ++i)
-        {
-            coord = fmax(coord, fabs(x[k][i]));
-        }
-    }
-    r->coord = round_up(coord);
     double ab[3], ac[3], nn[3];
     ng_sub(x[1], x[0], ab);
     ng_sub(x[2], x[0], ac);
     ng_cross(ab, ac, nn);
     double area2 = ng_norm(nn);
-    r->flat_error = round_up(area2 > 0 ? 64*DBL_EPSILON*r->size*r->size/area2 : HUGE_VAL);
+    r->flat_error = ng_round_up(area2 > 0 ? 64*DBL_EPSILON*r->size*r->size/area2 : HUGE_VAL);
 }
 
 ng_status ng_bvh_build(ng_surface *s)

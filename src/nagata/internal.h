@@ -342,6 +342,10 @@ ng_status ng_build_corner_normals(ng_surface *s, const double *supplied,
 /* patch.c: edge coefficients, patch polynomials, boxes. */
 void ng_build_patches(ng_surface *s);
 
+/* ng_patch_evaluate with the patch size (of its record) given. */
+void ng_patch_evaluate_sized(const ng_surface *s, ng_index t, double eta, double zeta,
+                             double size, ng_patch_eval *out);
+
 /* ng_patch_evaluate but the normal (left unset): what Newton needs. */
 void ng_patch_derivatives(const ng_surface *s, ng_index t, double eta, double zeta,
                           ng_patch_eval *out);
@@ -353,6 +357,34 @@ static inline void ng_corners(const ng_surface *s, ng_index t, const double *x[3
     x[0] = s->points + 3*(size_t)v[0];
     x[1] = s->points + 3*(size_t)v[1];
     x[2] = s->points + 3*(size_t)v[2];
+}
+
+/* x in single precision, rounded up (a bound stays a bound). */
+static inline float ng_round_up(double x)
+{
+    float f = (float)x;
+    return f < x ? nextafterf(f, HUGE_VALF) : f;
+}
+
+/* The record's scales of the triangle with corners x, as fill_rec stores
+ * them: the largest magnitude of their coordinates and the longest edge,
+ * each rounded up to single precision (a flat query's winner computes
+ * them from its corners rather than load its record). */
+static inline void ng_rec_scales(const double *x[3], float *coord, float *size)
+{
+    double c = 0, ab[3], ac[3], bc[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            c = ng_max(c, fabs(x[k][i]));
+        }
+    }
+    ng_sub(x[1], x[0], ab);
+    ng_sub(x[2], x[0], ac);
+    ng_sub(x[2], x[1], bc);
+    *coord = ng_round_up(c);
+    *size = ng_round_up(sqrt(ng_max(ng_dot(ab, ab), ng_max(ng_dot(ac, ac), ng_dot(bc, bc)))));
 }
 
 /* The corners of the patch of test r. */
@@ -380,9 +412,10 @@ static inline void ng_to_local(const ng_surface *s, const double p[3], double pl
 
 ng_status ng_bvh_build(ng_surface *s);
 
-/* The paper's candidate test, shared by both search paths (the box of
- * patch record j, in leaf order, within radius of q and no separating axis
- * between its control net and the ball): -1 when the patch cannot come
+/* The paper's candidate test but its box (the leaf's box is tested by the
+ * search), shared by both search paths (no separating axis between the
+ * control net of patch j, in leaf order, and the ball of radius about
+ * q): -1 when the patch cannot come
  * within radius, else the square of a lower bound on the distance from q
  * to the patch plus q->margin (compare it with a distance widened by
  * q->margin). */

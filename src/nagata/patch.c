@@ -725,10 +725,16 @@ void ng_patch_derivatives(const ng_surface *s, ng_index t, double eta, double ze
 void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
                        ng_patch_eval *out)
 {
+    ng_patch_evaluate_sized(s, t, eta, zeta,
+                            s->recs ? s->recs[s->slot[t]].size : s->size[t], out);
+}
+
+void ng_patch_evaluate_sized(const ng_surface *s, ng_index t, double eta, double zeta,
+                             double size, ng_patch_eval *out)
+{
     ng_patch_derivatives(s, t, eta, zeta, out);
     ng_cross(out->x_eta, out->x_zeta, out->normal);
     double len = ng_normalise(out->normal);
-    double size = s->recs ? s->recs[s->slot[t]].size : s->size[t];
     if (!(len > 1e-14*size*size))
     {
         ng_flat_normal(s, t, out->normal);

@@ -253,12 +253,12 @@ static double dist2_at(const ng_surface *surf, ng_index t, const double s[2],
     return ng_dot(r, r);
 }
 
-/* Fill out from the point s of patch t. */
-static void finish(const ng_surface *surf, ng_index t, const double s[2],
-                   const double p[3], double tol, ng_projection *out)
+/* Fill out from the point s of patch t, whose record is rec. */
+static void finish(const ng_surface *surf, ng_index t, const ng_patch_rec *rec,
+                   const double s[2], const double p[3], double tol, ng_projection *out)
 {
     ng_patch_eval e;
-    ng_patch_evaluate(surf, t, s[0], s[1], &e);
+    ng_patch_evaluate_sized(surf, t, s[0], s[1], rec->size, &e);
     double r[3];
     ng_sub(p, e.x, r);
     out->patch = t;
@@ -568,7 +568,7 @@ ng_status ng_project_on_patch(const ng_surface *surf, ng_index t, const double p
     {
         newton_on_patch(surf, t, p, cfg, roundoff, tol, s, out);
     }
-    finish(surf, t, s, p, tol, out);
+    finish(surf, t, r, s, p, tol, out);
     return out->status;
 }
 
@@ -648,12 +648,11 @@ static inline void prefetch_lines(const void *start, size_t bytes)
     __builtin_prefetch(c + bytes - 1);
 }
 
-/* Start loading what finishing the answer on patch tri (test and record
- * j) reads, while the search goes on: its record, its coefficients, its
- * neighbours and its corners' boundary flags (through tris). */
-static inline void prefetch_finish(const ng_surface *surf, size_t j, ng_index tri)
+/* Start loading what finishing a flat answer on patch tri reads, while the
+ * search goes on: its coefficients, its neighbours and its corners'
+ * boundary flags (through tris). */
+static inline void prefetch_finish(const ng_surface *surf, ng_index tri)
 {
-    __builtin_prefetch(&surf->recs[j]);
     prefetch_lines(surf->coeff + surf->coeff_stride*(size_t)tri,
                    surf->coeff_stride*sizeof *surf->coeff);
     __builtin_prefetch(surf->neighbours + 3*(size_t)tri);
@@ -708,7 +707,7 @@ static void project_candidate(search_state *q, size_t j)
     {
         if (q->surf->config.model == NG_MODEL_FLAT)
         {
-            prefetch_finish(q->surf, j, test->tri); /* Newton has read them */
+            prefetch_finish(q->surf, test->tri); /* Newton has read them */
         }
         q->best_j = j;
         q->best = *tr;
@@ -930,7 +929,7 @@ ng_status ng_projection_at(const ng_surface *surf, ng_index t, const double p[3]
     }
     double s[2] = {st[0], st[1]}, roundoff;
     const ng_patch_rec *r = &surf->recs[surf->slot[t]];
-    finish(surf, t, s, p, patch_tolerance(r, p, cfg->step_tol, &roundoff), out);
+    finish(surf, t, r, s, p, patch_tolerance(r, p, cfg->step_tol, &roundoff), out);
     out->status = NG_OK;
     out->iterations = 0;
     out->patches_tested = 0;
@@ -1002,7 +1001,17 @@ ng_status ng_project_point(const ng_surface *surf, const double p[3], double rad
     }
     double s[2] = {q.best.eta, q.best.zeta}, roundoff;
     const ng_patch_rec *r = &surf->recs[q.best_j];
-    finish(surf, q.best.patch, s, p, patch_tolerance(r, p, cfg->step_tol, &roundoff), out);
+    ng_patch_rec flat;
+    if (surf->config.model == NG_MODEL_FLAT)
+    {
+        /* the scales from the corners, in cache, not the record */
+        const double *x[3];
+        ng_test_corners(surf, &surf->tests[q.best_j], x);
+        ng_rec_scales(x, &flat.coord, &flat.size);
+        r = &flat;
+    }
+    finish(surf, q.best.patch, r, s, p, patch_tolerance(r, p, cfg->step_tol, &roundoff),
+           out);
     out->status = q.best.status;
     out->iterations = q.best.iterations;
     out->collapsed = q.best.collapsed;

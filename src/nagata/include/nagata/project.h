@@ -4,8 +4,9 @@
  * Candidates: the patches whose Bezier control net can come within the search
  * radius r of P, found through the bounding-volume hierarchy built with the
  * surface, or (reference path) by the paper's brute force: every patch's
- * axis-aligned box, then a separating-axis test of the control net against
- * the ball of radius r around P.  Both paths give the same candidates.
+ * axis-aligned box (that of the hierarchy's leaf holding it, a few
+ * patches), then a separating-axis test of the control net against the
+ * ball of radius r around P.  Both paths give the same candidates.
  *
  * Projection: on each candidate the constrained minimum of |x(eta,zeta) - P|^2
  * over the closed triangle by Newton (2x2 Hessian m_ab - g b_ab of the
@@ -13,7 +14,7 @@
  * near focal points), started from the flat projection; a step leaving the
  * triangle is clipped and the search continues along the edge and vertex
  * (bound-constrained active set).  Candidates are visited nearest box first
- * and pruned once a lower bound of their distance (their box, the slabs of
+ * and pruned once a lower bound of their distance (their leaf's box, the slabs of
  * their control net along the flat triangle's normal and edge normals, and
  * the flat triangle's distance less the patch's largest deviation from it)
  * is farther than the best point found, so the minimum over candidates
@@ -32,7 +33,8 @@ extern "C" {
 typedef enum ng_search_method
 {
     NG_SEARCH_BVH = 0,      /* bounding-volume hierarchy (default) */
-    NG_SEARCH_BRUTE_FORCE   /* the paper's box + separating-axis test on every patch */
+    NG_SEARCH_BRUTE_FORCE   /* the paper's box + separating-axis test on every patch
+                               (the box of its leaf) */
 } ng_search_method;
 
 typedef enum ng_foot_location
