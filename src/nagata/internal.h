@@ -346,6 +346,11 @@ void ng_build_patches(ng_surface *s);
 void ng_patch_evaluate_sized(const ng_surface *s, ng_index t, double eta, double zeta,
                              double size, ng_patch_eval *out);
 
+/* ng_patch_evaluate_sized for the flat model, from the corners x of
+ * patch t (no coefficients read). */
+void ng_flat_evaluate(const ng_surface *s, ng_index t, const double *x[3], double eta,
+                      double zeta, double size, ng_patch_eval *out);
+
 /* ng_patch_evaluate but the normal (left unset): what Newton needs. */
 void ng_patch_derivatives(const ng_surface *s, ng_index t, double eta, double zeta,
                           ng_patch_eval *out);

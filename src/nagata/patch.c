@@ -729,10 +729,10 @@ void ng_patch_evaluate(const ng_surface *s, ng_index t, double eta, double zeta,
                             s->recs ? s->recs[s->slot[t]].size : s->size[t], out);
 }
 
-void ng_patch_evaluate_sized(const ng_surface *s, ng_index t, double eta, double zeta,
-                             double size, ng_patch_eval *out)
+/* The unit normal of out's tangents (flip applied), or the flat
+ * triangle's where they are parallel to 1e-14 of size^2. */
+static void set_normal(const ng_surface *s, ng_index t, double size, ng_patch_eval *out)
 {
-    ng_patch_derivatives(s, t, eta, zeta, out);
     ng_cross(out->x_eta, out->x_zeta, out->normal);
     double len = ng_normalise(out->normal);
     if (!(len > 1e-14*size*size))
@@ -743,6 +743,29 @@ void ng_patch_evaluate_sized(const ng_surface *s, ng_index t, double eta, double
     {
         ng_scale(out->normal, -1);
     }
+}
+
+void ng_patch_evaluate_sized(const ng_surface *s, ng_index t, double eta, double zeta,
+                             double size, ng_patch_eval *out)
+{
+    ng_patch_derivatives(s, t, eta, zeta, out);
+    set_normal(s, t, size, out);
+}
+
+/* The flat model's coefficients are c00 = x00, c10 = x10 - x00, c01 = x11 -
+ * x10 and zeros: the same sums as ng_patch_point_at's, from the corners. */
+void ng_flat_evaluate(const ng_surface *s, ng_index t, const double *x[3], double eta,
+                      double zeta, double size, ng_patch_eval *out)
+{
+    for (int i = 0; i < 3; ++i)
+    {
+        double c10 = x[1][i] - x[0][i], c01 = x[2][i] - x[1][i];
+        out->x[i] = x[0][i] + eta*c10 + zeta*c01;
+        out->x_eta[i] = c10;
+        out->x_zeta[i] = c01;
+        out->x_eta_eta[i] = out->x_eta_zeta[i] = out->x_zeta_zeta[i] = 0;
+    }
+    set_normal(s, t, size, out);
 }
 
 void ng_patch_box(const ng_surface *s, ng_index t, double lo[3], double hi[3])

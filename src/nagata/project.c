@@ -258,7 +258,16 @@ static void finish(const ng_surface *surf, ng_index t, const ng_patch_rec *rec,
                    const double s[2], const double p[3], double tol, ng_projection *out)
 {
     ng_patch_eval e;
-    ng_patch_evaluate_sized(surf, t, s[0], s[1], rec->size, &e);
+    if (surf->config.model == NG_MODEL_FLAT)
+    {
+        const double *x[3];
+        ng_corners(surf, t, x);
+        ng_flat_evaluate(surf, t, x, s[0], s[1], rec->size, &e);
+    }
+    else
+    {
+        ng_patch_evaluate_sized(surf, t, s[0], s[1], rec->size, &e);
+    }
     double r[3];
     ng_sub(p, e.x, r);
     out->patch = t;
@@ -649,12 +658,10 @@ static inline void prefetch_lines(const void *start, size_t bytes)
 }
 
 /* Start loading what finishing a flat answer on patch tri reads, while the
- * search goes on: its coefficients, its neighbours and its corners'
- * boundary flags (through tris). */
+ * search goes on: its neighbours and its corners (through tris, and their
+ * boundary flags). */
 static inline void prefetch_finish(const ng_surface *surf, ng_index tri)
 {
-    prefetch_lines(surf->coeff + surf->coeff_stride*(size_t)tri,
-                   surf->coeff_stride*sizeof *surf->coeff);
     __builtin_prefetch(surf->neighbours + 3*(size_t)tri);
     __builtin_prefetch(surf->tris + 3*(size_t)tri);
 }
