@@ -351,6 +351,14 @@ static void test_flat_projection_is_exact(void **state)
         ng_projection pr;
         assert_int_equal(ng_project_point(s, p, 0.5, -1, NULL, &pr), NG_OK);
         assert_int_equal(pr.iterations, 0);
+        /* the answer is the patch's own point and normal there, to the bit
+         * (the search evaluates a flat winner from its corners) */
+        ng_patch_eval e;
+        ng_patch_evaluate(s, pr.patch, pr.eta, pr.zeta, &e);
+        for (int k = 0; k < 3; ++k)
+        {
+            assert_true(pr.point[k] == e.x[k] && pr.normal[k] == e.normal[k]);
+        }
         ng_index cand[256];
         size_t nc = ng_query_patches(s, p, pr.distance + 1e-9, NG_SEARCH_BVH, cand, 256);
         for (size_t c = 0; c < nc; ++c)
