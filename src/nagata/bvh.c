@@ -752,8 +752,8 @@ void ng_each_leaf(const ng_surface *s, const ng_local_point *q,
     }
 }
 
-/* ng_query_patches by brute force: every leaf within reach, each patch of
- * it that passes the test. */
+/* A query of ng_query_patches: the point, the radius and its reach, and
+ * the patches found so far. */
 typedef struct query_state
 {
     const ng_surface *s;
@@ -763,13 +763,9 @@ typedef struct query_state
     size_t capacity, count;
 } query_state;
 
-static void query_leaf(void *ctx, int32_t ref, float d2)
+/* The patches of leaf ref that pass the test. */
+static void query_leaf(query_state *qs, int32_t ref)
 {
-    query_state *qs = ctx;
-    if (d2 > qs->reach2)
-    {
-        return;
-    }
     size_t first = (size_t)NG_LEAF_FIRST(ref);
     for (size_t j = first; j < first + (size_t)NG_LEAF_COUNT(ref); ++j)
     {
@@ -781,71 +777,64 @@ static void query_leaf(void *ctx, int32_t ref, float d2)
     }
 }
 
-static size_t query_bvh(const ng_surface *s, const ng_local_point *q, double radius,
-                        double reach, ng_index *patches, size_t capacity);
+/* By brute force (ng_each_leaf): the leaves whose box is within reach. */
+static void query_leaf_within(void *ctx, int32_t ref, float d2)
+{
+    query_state *qs = ctx;
+    if (d2 <= qs->reach2)
+    {
+        query_leaf(qs, ref);
+    }
+}
+
+/* Through the hierarchy: the children within reach of every node reached. */
+static void query_bvh(query_state *qs)
+{
+    int32_t stack[NG_QUERY_STACK];
+    size_t depth = 0;
+    stack[depth++] = qs->s->root; /* its box is tested by its node */
+    while (depth)
+    {
+        int32_t ref = stack[--depth];
+        if (ref < 0)
+        {
+            query_leaf(qs, ref);
+            continue;
+        }
+        const ng_bvh_node *node = &qs->s->nodes[ref];
+        float d2[NG_WIDTH];
+        ng_node_dist2(node, qs->q, d2);
+        for (int c = 0; c < NG_WIDTH; ++c)
+        {
+            if (d2[c] <= qs->reach2)
+            {
+                stack[depth++] = node->child[c];
+            }
+        }
+    }
+}
 
 size_t ng_query_patches(const ng_surface *s, const double p[3], double radius,
                         ng_search_method method, ng_index *patches,
                         size_t capacity)
 {
-    size_t count = 0;
     double pl[3];
     ng_to_local(s, p, pl);
     ng_local_point lp = ng_local_point_of(s, pl);
     double reach = ng_reach(&lp, radius);
+    query_state qs = {s, &lp, radius, reach*reach, patches, capacity, 0};
     if (method == NG_SEARCH_BRUTE_FORCE)
     {
-        query_state qs = {s, &lp, radius, reach*reach, patches, capacity, 0};
-        ng_each_leaf(s, &lp, query_leaf, &qs);
-        count = qs.count;
+        ng_each_leaf(s, &lp, query_leaf_within, &qs);
     }
     else
     {
-        count = query_bvh(s, &lp, radius, reach, patches, capacity);
+        query_bvh(&qs);
     }
-    size_t n = count < capacity ? count : capacity;
+    size_t n = qs.count < capacity ? qs.count : capacity;
     if (n > 1)
     {
         qsort(patches, n, sizeof *patches, compare_index);
     }
-    return count;
-}
-
-/* ng_query_patches through the hierarchy. */
-static size_t query_bvh(const ng_surface *s, const ng_local_point *q, double radius,
-                        double reach, ng_index *patches, size_t capacity)
-{
-    size_t count = 0;
-    const ng_local_point lp = *q;
-    int32_t stack[NG_QUERY_STACK];
-    size_t depth = 0;
-    stack[depth++] = s->root; /* its box is tested by its node */
-    while (depth)
-    {
-        int32_t ref = stack[--depth];
-        if (ref >= 0)
-        {
-            const ng_bvh_node *node = &s->nodes[ref];
-            float d2[NG_WIDTH];
-            ng_node_dist2(node, &lp, d2);
-            for (int c = 0; c < NG_WIDTH; ++c)
-            {
-                if (d2[c] <= reach*reach)
-                {
-                    stack[depth++] = node->child[c];
-                }
-            }
-            continue;
-        }
-        size_t first = (size_t)NG_LEAF_FIRST(ref);
-        for (size_t j = first; j < first + (size_t)NG_LEAF_COUNT(ref); ++j)
-        {
-            if (patch_bound2(&s->tests[j], &lp, radius) >= 0)
-            {
-                if (count < capacity) patches[count] = s->tests[j].tri;
-                ++count;
-            }
-        }
-    }
-    return count;
+    return qs.count;
 }
