@@ -12,9 +12,9 @@
  * the surface, rounded outward, laid out so that one query tests the four
  * at once); the patch tests (separating axes as 16-bit integers, four
  * lanes, and the corners' points; a patch's box is its leaf's) and
- * records follow the leaf order, so a leaf's patches are contiguous.  Single-precision distances are widened
- * by a margin
- * (ng_reach) so that no patch the exact test keeps is pruned.  The
+ * records follow the leaf order, so a leaf's patches are contiguous.
+ * Single-precision distances are widened by a margin (ng_reach) so that no
+ * patch the exact test keeps is pruned.  The
  * hierarchy stores no radius: a query pads by its own radius.
  */
 #define _DEFAULT_SOURCE /* posix_memalign, madvise */

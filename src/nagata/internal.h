@@ -73,8 +73,8 @@ typedef struct ng_patch_test
  * the test, in the same order, rounded up to single precision: the largest
  * magnitude of the corners' coordinates and the patch size (of the Newton
  * tolerance); the patch's largest distance from its flat triangle and the
- * relative error of the flat closest point.  16 bytes; flat queries read
- * only the winner's. */
+ * relative error of the flat closest point.  16 bytes; a flat search reads
+ * none (its winner's scales come from the corners, ng_rec_scales). */
 typedef struct ng_patch_rec
 {
     float coord;

@@ -667,9 +667,9 @@ static inline void prefetch_finish(const ng_surface *surf, ng_index tri)
 }
 
 /*
- * Project on the patch of test and record j: from the flat triangle's closest point,
- * Newton on a curved patch, nothing more on a flat one (the flat point is
- * exact); keep it when it beats the best so far.  Before Newton, a second
+ * Project on the patch of test and record j: from the flat triangle's
+ * closest point, Newton on a curved patch, nothing more on a flat one (the
+ * flat point is exact); keep it when it beats the best so far.  Before Newton, a second
  * lower bound: the patch lies within r->deviation of its flat triangle, so
  * it is no nearer to p than the flat distance less that, and less the flat
  * closest point's own round-off (r->flat_error relative to the coordinates'
@@ -712,9 +712,9 @@ static void project_candidate(search_state *q, size_t j)
     ++q->tested;
     if (beats(tr, q->radius, q->have, &q->best))
     {
-        if (q->surf->config.model == NG_MODEL_FLAT)
+        if (q->surf->config.model == NG_MODEL_FLAT) /* a curved one's Newton read them */
         {
-            prefetch_finish(q->surf, test->tri); /* Newton has read them */
+            prefetch_finish(q->surf, test->tri);
         }
         q->best_j = j;
         q->best = *tr;
