@@ -371,13 +371,23 @@ static inline float ng_round_up(double x)
     return f < x ? nextafterf(f, HUGE_VALF) : f;
 }
 
+/* The longest edge of the triangle with corners x. */
+static inline double ng_longest_edge(const double *x[3])
+{
+    double ab[3], ac[3], bc[3];
+    ng_sub(x[1], x[0], ab);
+    ng_sub(x[2], x[0], ac);
+    ng_sub(x[2], x[1], bc);
+    return sqrt(ng_max(ng_dot(ab, ab), ng_max(ng_dot(ac, ac), ng_dot(bc, bc))));
+}
+
 /* The record's scales of the triangle with corners x, as fill_rec stores
  * them: the largest magnitude of their coordinates and the longest edge,
  * each rounded up to single precision (a flat query's winner computes
  * them from its corners rather than load its record). */
 static inline void ng_rec_scales(const double *x[3], float *coord, float *size)
 {
-    double c = 0, ab[3], ac[3], bc[3];
+    double c = 0;
     for (int k = 0; k < 3; ++k)
     {
         for (int i = 0; i < 3; ++i)
@@ -385,11 +395,8 @@ static inline void ng_rec_scales(const double *x[3], float *coord, float *size)
             c = ng_max(c, fabs(x[k][i]));
         }
     }
-    ng_sub(x[1], x[0], ab);
-    ng_sub(x[2], x[0], ac);
-    ng_sub(x[2], x[1], bc);
     *coord = ng_round_up(c);
-    *size = ng_round_up(sqrt(ng_max(ng_dot(ab, ab), ng_max(ng_dot(ac, ac), ng_dot(bc, bc)))));
+    *size = ng_round_up(ng_longest_edge(x));
 }
 
 /* The corners of the patch of test r. */

@@ -602,17 +602,16 @@ double ng_flat_normal(const ng_surface *s, ng_index t, double n[3])
 {
     const double *x[3];
     ng_corners(s, t, x);
-    double ab[3], ac[3], bc[3];
+    double ab[3], ac[3];
     ng_sub(x[1], x[0], ab);
     ng_sub(x[2], x[0], ac);
-    ng_sub(x[2], x[1], bc);
     ng_cross(ab, ac, n);
     ng_normalise(n);
     if (s->config.flip_normals)
     {
         ng_scale(n, -1);
     }
-    return sqrt(fmax(ng_dot(ab, ab), fmax(ng_dot(ac, ac), ng_dot(bc, bc))));
+    return ng_longest_edge(x);
 }
 
 static void flat_normal_and_size(ng_surface *s, size_t t)
