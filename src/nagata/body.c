@@ -46,6 +46,17 @@ static const double *corner_point(const ng_body_faces *b, ng_index s, ng_index n
     return b->points + 3*(size_t)b->face_points[s + (k + n)%n];
 }
 
+/* The normal at corner k of the face starting at s: the point's, or the
+ * face's own nf where the two differ by more than half the feature angle (a
+ * crease of the body keeps its faces flat up to it). */
+static const double *corner_normal(const ng_body_faces *b, const double *normals,
+                                   const double nf[3], double crease_cos,
+                                   ng_index s, ng_index k)
+{
+    const double *n = normals + 3*(size_t)b->face_points[s + k];
+    return ng_dot(n, nf) < crease_cos ? nf : n;
+}
+
 /* Unit normal of face f by Newell's sum (any polygon, planar or not). */
 static void face_normal(const ng_body_faces *b, size_t f, double n[3])
 {
@@ -303,10 +314,25 @@ void ng_body_open_tilt(size_t n_points, const double *equations,
     }
 }
 
+/*
+ * The face's smoothed centre, on the line through its corner mean c along N,
+ * the normalised sum of its corner normals n_k.  Two points a, b of a
+ * sphere or a cylinder, with their normals, satisfy (b - a).(n_a + n_b) = 0
+ * exactly (the chord is perpendicular to the sum of the radii), and a
+ * circular arc does to first order in general.  Asked of the centre
+ * c + h N, whose normal is N, and corner k it gives
+ *   h_k = (x_k - c).(N + n_k) / (1 + N.n_k),
+ * the height at which the circle through x_k with normal n_k meets the
+ * line; the centre takes the mean of the h_k.  On a sphere or a cylinder
+ * the sum of the corner normals points from the axis through c, so with
+ * exact normals every h_k is exact whatever the polygon: the error is the
+ * normals' (Max's weights are exact on spheres).  Where N is tilted by e
+ * from the true normal the h_k err by O(e |x_k - c|), but sum(x_k - c) = 0
+ * cancels that in the mean, to O(e^2 h).  A corner more than 90 degrees
+ * from N counts as at 90 (the denominator at least 1).
+ */
 ng_status ng_body_surface_offsets(const ng_body_faces *b, const double *normals,
-                                  double feature_angle,
-                                  const ng_surface_config *config,
-                                  double *offsets)
+                                  double feature_angle, double *offsets)
 {
     ng_status st = check_body(b);
     if (st != NG_OK || (b->n_points && !normals) || (b->n_faces && !offsets)
@@ -317,29 +343,36 @@ ng_status ng_body_surface_offsets(const ng_body_faces *b, const double *normals,
     double crease_cos = cos(0.5*feature_angle*NG_PI/180);
     for (size_t f = 0; f < b->n_faces; ++f)
     {
-        double nf[3], *off = offsets + 3*f;
+        double nf[3], mean[3] = {0, 0, 0}, axis[3] = {0, 0, 0};
         face_normal(b, f, nf);
         ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
-        off[0] = off[1] = off[2] = 0;
         for (ng_index k = 0; k < m; ++k)
         {
-            ng_index p = b->face_points[s + k], q = b->face_points[s + (k + 1)%m];
-            const double *np = normals + 3*(size_t)p, *nq = normals + 3*(size_t)q;
-            double c[3];
-            ng_edge_coeff(b->points + 3*(size_t)p, b->points + 3*(size_t)q,
-                          ng_dot(np, nf) < crease_cos ? nf : np,
-                          ng_dot(nq, nf) < crease_cos ? nf : nq, config, c);
-            ng_axpy(off, 1, c, off);
+            ng_axpy(mean, 1.0/m, corner_point(b, s, m, k), mean);
+            ng_axpy(axis, 1, corner_normal(b, normals, nf, crease_cos, s, k), axis);
         }
-        double sn = sin(NG_PI/m);
-        ng_scale(off, -1/(4*m*sn*sn));
+        if (!(ng_normalise(axis) > 0))
+        {
+            memcpy(axis, nf, sizeof axis);
+        }
+        double h = 0;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            const double *nk = corner_normal(b, normals, nf, crease_cos, s, k);
+            double r[3], sum[3];
+            ng_sub(corner_point(b, s, m, k), mean, r);
+            ng_axpy(axis, 1, nk, sum);
+            h += ng_dot(r, sum)/ng_max(1 + ng_dot(axis, nk), 1);
+        }
+        double *off = offsets + 3*f;
+        memcpy(off, axis, 3*sizeof *off);
+        ng_scale(off, h/m);
     }
     return NG_OK;
 }
 
 ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
-                          const ng_surface_config *config, double *normals,
-                          double *offsets)
+                          double *normals, double *offsets)
 {
     ng_status st = check_body(b);
     if (st != NG_OK || (b->n_faces && !offsets))
@@ -380,7 +413,7 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
     }
     if (st == NG_OK)
     {
-        st = ng_body_surface_offsets(b, own, feature_angle, config, offsets);
+        st = ng_body_surface_offsets(b, own, feature_angle, offsets);
     }
     if (own != normals)
     {

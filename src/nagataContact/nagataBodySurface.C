@@ -162,7 +162,7 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::offsets
     (
         ng_body_surface_offsets
         (
-            &body, normals.cdata()->cdata(), featureAngle, nullptr,
+            &body, normals.cdata()->cdata(), featureAngle,
             off.data()->data()
         )
     );

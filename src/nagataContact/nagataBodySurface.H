@@ -6,9 +6,9 @@ Class
 
 Description
     Where the body's boundary really is: the offsets from a patch's deformed
-    face centres to the centres of Nagata patches over its deformed faces
-    (the nagata core's body.h), so that the gap is measured on the body's
-    smoothed surface, not at face centres inside it by the chord's sagitta.
+    face centres to the body's smoothed surface above them (the nagata
+    core's body.h: exact on spheres, cylinders and arcs), so that the gap is
+    measured there, not at face centres inside it by the chord's sagitta.
 
 Note
     Point normals are Max-weighted sums of the face normals, summed over

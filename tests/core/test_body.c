@@ -1,6 +1,7 @@
 /*
  * test_body.c - the body's side of the gap (body.h): face-centre offsets to
- * the smoothed boundary against analytic arcs, cylinders and spheres.
+ * the smoothed boundary against analytic arcs, cylinders and spheres,
+ * regular and irregular, open at the patch's outline or closed.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -75,44 +76,89 @@ static void smoothed_centre(const grid *g, const double *offsets, size_t f,
     }
 }
 
-/* The paper's 5.2 contactor bottom: an arc of the cylinder of radius R
- * about z over `span` (u), length 2 along z (v); outward is away from the
- * axis (u counter-clockwise seen from +z, v along +z).  Irregular: each interior point
- * moved along the arc by up to jitter of its spacing. */
-typedef struct arc_shape
-{
-    double radius, span, jitter;
-    unsigned long long skew;    /* 1: the jitter differs from row to row */
-    unsigned long long seed;
-    size_t n_u;
-} arc_shape;
+/*
+ * The family the offsets are judged on: a patch of n_u x n_v quads, each
+ * turning by `angle` [rad] in every curved direction, on
+ *   ARC       a cylinder of radius R about z, one face along z (a 2D patch:
+ *             every point on an open edge),
+ *   CYLINDER  the same, n_v faces along z, each as long as it is wide,
+ *   SPHERE    a sphere of radius R, longitude u and latitude v about the
+ *             equator,
+ * with the patch's outline open (a part of a larger body).  Irregular:
+ * each point moved along the surface by up to `jitter` of the spacing in
+ * each parameter, interior directions only (the outline stays a
+ * parameter rectangle); `skew` 0 moves whole columns (the 5.2 contactor's
+ * blockMesh arcs), 1 every point on its own (non-planar quads).
+ */
+typedef enum body_kind { ARC, CYLINDER, SPHERE } body_kind;
 
-static void place_arc(double u, double v, const void *shape, double x[3])
+typedef struct body_shape
 {
-    const arc_shape *a = shape;
-    double du = 0;
-    if (a->jitter > 0 && u > 0 && u < 1)
-    {
-        unsigned long long state = a->seed + (unsigned long long)(1e6*u) * 7919
-                                 + (unsigned long long)(1e6*v) * 104729*a->skew;
-        du = ng_shape_random(&state, -a->jitter, a->jitter)/a->n_u;
-    }
-    double t = a->span*(u + du - 0.5) - TEST_PI/2;
-    x[0] = a->radius*cos(t);
-    x[1] = a->radius*sin(t);
-    x[2] = 2*v;
+    body_kind kind;
+    double radius, angle, jitter;
+    int skew;
+    unsigned long long seed;
+    size_t n_u, n_v;
+} body_shape;
+
+static double jitter_of(const body_shape *a, double u, double v, int which)
+{
+    unsigned long long state = a->seed*1000003ULL + (unsigned long long)(1e6*u)*7919
+                             + (unsigned long long)(a->skew ? 1e6*v : 0)*104729
+                             + (unsigned long long)which*15485863ULL;
+    return ng_shape_random(&state, -a->jitter, a->jitter);
 }
 
-/* Largest |r - R|/R of the smoothed face centres of an arc grid. */
-static double arc_centre_error(const arc_shape *a, size_t n_v, int open_fix,
-                               double *flat_error)
+static void place_body(double u, double v, const void *shape, double x[3])
 {
-    grid g = make_grid(a->n_u, n_v, place_arc, a);
+    const body_shape *a = shape;
+    if (a->jitter > 0 && u > 0 && u < 1)
+    {
+        u += jitter_of(a, u, v, 0)/a->n_u;
+    }
+    if (a->jitter > 0 && a->kind != ARC && v > 0 && v < 1)
+    {
+        v += jitter_of(a, v, u, 1)/a->n_v;
+    }
+    double t = a->angle*a->n_u*(u - 0.5) - TEST_PI/2;
+    double along = a->angle*a->n_v*(v - 0.5);
+    if (a->kind == SPHERE)
+    {
+        x[0] = a->radius*cos(along)*cos(t);
+        x[1] = a->radius*cos(along)*sin(t);
+        x[2] = a->radius*sin(along);
+    }
+    else
+    {
+        x[0] = a->radius*cos(t);
+        x[1] = a->radius*sin(t);
+        x[2] = a->radius*along;
+    }
+}
+
+/* Signed distance of x to the shape, positive outside. */
+static double body_gap(const body_shape *a, const double x[3])
+{
+    return a->kind == SPHERE ? test_sphere_gap(x, a->radius)
+                             : test_cylinder_gap(x, a->radius);
+}
+
+typedef struct centre_error
+{
+    double error;   /* largest |gap| of the smoothed centres */
+    double flat;    /* largest |gap| of the corner means: the sagitta */
+} centre_error;
+
+/* Smoothed centres of a grid with the body's own normals (all stages,
+ * open_fix) or the one-sided sums (the open correction skipped). */
+static centre_error grid_centre_error(const body_shape *a, int open_fix)
+{
+    grid g = make_grid(a->n_u, a->kind == ARC ? 1 : a->n_v, place_body, a);
     double *normals = malloc(3*g.faces.n_points*sizeof *normals);
     double *offsets = malloc(3*g.faces.n_faces*sizeof *offsets);
     if (open_fix)
     {
-        assert_int_equal(ng_body_offsets(&g.faces, 60, NULL, normals, offsets), NG_OK);
+        assert_int_equal(ng_body_offsets(&g.faces, 60, normals, offsets), NG_OK);
     }
     else
     {
@@ -125,120 +171,164 @@ static double arc_centre_error(const arc_shape *a, size_t n_v, int open_fix,
             n[1] /= l;
             n[2] /= l;
         }
-        assert_int_equal(ng_body_surface_offsets(&g.faces, normals, 60, NULL, offsets),
-                         NG_OK);
+        assert_int_equal(ng_body_surface_offsets(&g.faces, normals, 60, offsets), NG_OK);
     }
-    double err = 0, flat = 0;
+    centre_error e = {0, 0};
     for (size_t f = 0; f < g.faces.n_faces; ++f)
     {
         double x[3], zero[3] = {0, 0, 0};
         smoothed_centre(&g, offsets, f, x);
-        err = fmax(err, fabs(hypot(x[0], x[1]) - a->radius)/a->radius);
+        e.error = fmax(e.error, fabs(body_gap(a, x)));
         memcpy(offsets + 3*f, zero, sizeof zero);
         smoothed_centre(&g, offsets, f, x);
-        flat = fmax(flat, fabs(hypot(x[0], x[1]) - a->radius)/a->radius);
-    }
-    if (flat_error)
-    {
-        *flat_error = flat;
+        e.flat = fmax(e.flat, fabs(body_gap(a, x)));
     }
     free(normals);
     free(offsets);
     free_grid(&g);
-    return err;
+    return e;
 }
 
-/* On a regular arc the smoothed centre is the midpoint of Nagata's
- * parabolic edge, whose radial error is (cos(t/2) + sec(t/2))/2 - 1 of R
- * for a facet angle t: the body's faces at every position, the open
- * boundary's included, once its normals are corrected. */
-static void test_arc_centres_exact(void **state)
+static const char *kind_name(body_kind k)
 {
-    (void)state;
-    arc_shape a = {3.01, 39*TEST_PI/180, 0, 0, 0, 5};
-    double flat;
-    double err = arc_centre_error(&a, 5, 1, &flat);
-    double t = a.span/a.n_u;
-    double nagata = (cos(t/2) + 1/cos(t/2))/2 - 1;
-    REPORT("arc, 5 faces over 39 deg: centre error %.3e R (Nagata edge %.3e R, flat %.3e R)",
-           err, nagata, flat);
-    assert_true(fabs(err - nagata) < 1e-12);
-    assert_true(fabs(flat - (1 - cos(t/2))) < 1e-12);
-
-    /* one face wide along z: the 2D patch (a row of faces over the empty
-     * direction) gives the same */
-    assert_true(fabs(arc_centre_error(&a, 1, 1, NULL) - nagata) < 1e-12);
+    return k == ARC ? "arc" : k == CYLINDER ? "cylinder" : "sphere";
 }
 
-/* Without the open-boundary correction the edge faces see the one-sided
- * normal, half a face's turn off: their centre error is of the order of the
- * flat chord's sagitta, not Nagata's. */
-static void test_open_boundary_matters(void **state)
+/* Errors of the smoothed centres of shape a at face angles 30, 15 and 7.5
+ * degrees (4, 8 and 16 faces each way), against the sagitta, and the
+ * order of convergence from 15 to 7.5 degrees. */
+static void centre_errors(body_shape a, const char *what, double rel[3], double *order)
 {
-    (void)state;
-    arc_shape a = {3.01, 39*TEST_PI/180, 0, 0, 0, 5};
-    double err = arc_centre_error(&a, 5, 0, NULL);
-    double t = a.span/a.n_u;
-    REPORT("arc, one-sided open normals: centre error %.3e R", err);
-    assert_true(err > 0.1*(1 - cos(t/2)));
-}
-
-/* Irregular arcs (interior points moved along the arc by up to 0.3 of the
- * spacing, three seeds): the error stays a small part of the flat
- * sagitta and converges under refinement. */
-static void test_irregular_arc_converges(void **state)
-{
-    (void)state;
-    for (unsigned long long seed = 1; seed <= 3; ++seed)
+    double err[3];
+    for (int level = 0; level < 3; ++level)
     {
-        double prev = 0;
-        for (size_t n = 5; n <= 20; n *= 2)
+        a.n_u = a.n_v = (size_t)4 << level;
+        a.angle = 30*TEST_PI/180/(1 << level);
+        centre_error e = grid_centre_error(&a, 1);
+        err[level] = e.error;
+        rel[level] = e.error/e.flat;
+    }
+    *order = log2(err[1]/err[2]);
+    REPORT("%s %s seed %llu: centre error %.2e, %.2e, %.2e of the sagitta at 30, 15, "
+           "7.5-degree faces (order %.2f)", what, kind_name(a.kind), a.seed, rel[0], rel[1],
+           rel[2], *order);
+}
+
+/*
+ * Regular patches and patches irregular by whole rows and columns (the
+ * 5.2 contactor's blockMesh arcs, graded meshes; three seeds): on arcs and
+ * cylinders Max's sums are exact there, at the open outline once
+ * corrected, and so is the centre, at every face angle from 5 to 30
+ * degrees (the open correction's three Jacobi sweeps leave 1e-9 of the
+ * sagitta at 30).  On spheres the outline's corrected normals are not
+ * exact and the centres there err by a few 1e-3 of the sagitta.
+ */
+static void test_centres_exact_where_normals_are(void **state)
+{
+    (void)state;
+    for (body_kind k = ARC; k <= SPHERE; ++k)
+    {
+        for (double deg = 5; deg <= 30; deg += 5)
         {
-            arc_shape a = {3.01, 39*TEST_PI/180, 0.3, 0, seed, n};
-            double flat;
-            double err = arc_centre_error(&a, 4, 1, &flat);
-            REPORT("irregular arc seed %llu, %zu faces: centre error %.3e R, flat %.3e R",
-                   seed, n, err, flat);
-            assert_true(err < 0.01*flat);
-            if (prev > 0)
+            body_shape a = {k, 3.01, deg*TEST_PI/180, 0, 0, 0, 5, 4};
+            centre_error e = grid_centre_error(&a, 1);
+            REPORT("regular %s, %2.0f-degree faces: centre error %.2e of the sagitta %.2e R",
+                   kind_name(k), deg, e.error/e.flat, e.flat/a.radius);
+            /* on the sphere the outline's corrected normals are not exact:
+             * 2.1e-5 deg^2 of the sagitta (fourth order), 4.5e-3 at 15 */
+            assert_true(e.error < (k == SPHERE ? 3e-5*deg*deg : 1e-10)*e.flat);
+        }
+        for (unsigned long long seed = 1; seed <= 3; ++seed)
+        {
+            body_shape a = {k, 3.01, 0, 0.3, 0, seed, 0, 0};
+            double rel[3], order;
+            centre_errors(a, "irregular columns", rel, &order);
+            if (k == SPHERE)
             {
-                assert_true(prev/err > 3);
+                assert_true(rel[1] < 0.03 && rel[2] < 0.02);
             }
-            prev = err;
+            else
+            {
+                assert_true(rel[0] < 1e-8);
+                assert_true(rel[1] < 1e-12 && rel[2] < 1e-12);
+            }
         }
     }
 }
 
-/* Rows jittered independently: skewed, non-planar quads.  The Nagata quad
- * interpolates the edges; the twist of a skewed face is not an edge
- * property, so its centre keeps a few per cent of the flat sagitta. */
-static void test_skewed_arc(void **state)
+/* Without the open-boundary correction the outline's faces see one-sided
+ * normals, half a face's turn off: their centres err by half the sagitta. */
+static void test_open_boundary_matters(void **state)
+{
+    (void)state;
+    for (body_kind k = ARC; k <= SPHERE; ++k)
+    {
+        body_shape a = {k, 3.01, 7.8*TEST_PI/180, 0, 0, 0, 5, 5};
+        centre_error e = grid_centre_error(&a, 0);
+        REPORT("regular %s, one-sided open normals: centre error %.3f of the sagitta",
+               kind_name(k), e.error/e.flat);
+        assert_true(e.error > 0.4*e.flat);
+    }
+}
+
+/*
+ * Every point moved on its own (skewed, non-planar quads; three seeds).
+ * With exact normals the centres are exact (checked here); with the body's
+ * own normals they are not: Max's sums are exact on spheres whatever the
+ * points, but on a cylinder meshed so they err by about a degree at
+ * 15-degree faces, more at the open outline, and the centres by a few per
+ * cent of the sagitta inside and a quarter at the outline, converging at
+ * second order only.  Measured as the limit it is; better normals for
+ * skewed body meshes are still to come.
+ */
+static void test_skewed_centres(void **state)
 {
     (void)state;
     for (unsigned long long seed = 1; seed <= 3; ++seed)
     {
-        arc_shape a = {3.01, 39*TEST_PI/180, 0.3, 1, seed, 5};
-        double flat;
-        double err = arc_centre_error(&a, 5, 1, &flat);
-        REPORT("skewed arc seed %llu, 5 faces: centre error %.3e R, flat %.3e R",
-               seed, err, flat);
-        assert_true(err < 0.15*flat);
+        double rel[3], order;
+        body_shape sphere = {SPHERE, 3.01, 0, 0.3, 1, seed, 0, 0};
+        centre_errors(sphere, "skewed", rel, &order);
+        assert_true(rel[1] < 0.5 && rel[2] < 0.5);
+        body_shape cylinder = {CYLINDER, 3.01, 0, 0.3, 1, seed, 0, 0};
+        centre_errors(cylinder, "skewed", rel, &order);
+        assert_true(rel[1] < 0.5 && rel[2] < 0.5);
+
+        cylinder.n_u = cylinder.n_v = 8;
+        cylinder.angle = 15*TEST_PI/180;
+        grid g = make_grid(8, 8, place_body, &cylinder);
+        double *normals = malloc(3*g.faces.n_points*sizeof *normals);
+        double *offsets = malloc(3*g.faces.n_faces*sizeof *offsets);
+        for (size_t v = 0; v < g.faces.n_points; ++v)
+        {
+            const double *x = g.points + 3*v;
+            double r = hypot(x[0], x[1]);
+            normals[3*v] = x[0]/r;
+            normals[3*v + 1] = x[1]/r;
+            normals[3*v + 2] = 0;
+        }
+        assert_int_equal(ng_body_surface_offsets(&g.faces, normals, 60, offsets), NG_OK);
+        double worst = 0;
+        for (size_t f = 0; f < g.faces.n_faces; ++f)
+        {
+            double x[3];
+            smoothed_centre(&g, offsets, f, x);
+            worst = fmax(worst, fabs(body_gap(&cylinder, x)));
+        }
+        REPORT("skewed cylinder seed %llu, exact normals: centre error %.2e R", seed, worst);
+        assert_true(worst < 1e-14*cylinder.radius);
+        free(normals);
+        free(offsets);
+        free_grid(&g);
     }
 }
 
-/* Triangles: the smoothed centre is the Nagata triangle's centroid,
- * (eta, zeta) = (2/3, 1/3), as the core's own patch gives it with the same
- * normals. */
-static void test_triangle_centre_is_nagata(void **state)
+/* Triangles: a closed sphere (no open edge) of icosahedral triangles, the
+ * normals the body's own: every centre on the sphere. */
+static void test_sphere_triangles_exact(void **state)
 {
     (void)state;
     ng_shape m = ng_shape_sphere(2, 1.5);
-    ng_surface_input in = ng_shape_input(&m);
-    in.point_normals = m.normals;
-    ng_surface_config cfg = ng_surface_config_default();
-    cfg.normals = NG_NORMALS_SUPPLIED;
-    ng_surface *s = NULL;
-    assert_int_equal(ng_surface_build(&in, &cfg, &s, NULL), NG_OK);
     ng_index *start = malloc((m.n_triangles + 1)*sizeof *start);
     for (size_t t = 0; t <= m.n_triangles; ++t)
     {
@@ -246,27 +336,30 @@ static void test_triangle_centre_is_nagata(void **state)
     }
     ng_body_faces b = {m.n_points, m.points, m.n_triangles, start, m.triangles};
     double *offsets = malloc(3*m.n_triangles*sizeof *offsets);
-    assert_int_equal(ng_body_surface_offsets(&b, m.normals, 60, NULL, offsets), NG_OK);
-    double worst = 0;
+    assert_int_equal(ng_body_offsets(&b, 60, NULL, offsets), NG_OK);
+    double worst = 0, flat = 0;
     for (size_t t = 0; t < m.n_triangles; ++t)
     {
-        double x[3], y[3];
-        ng_patch_point(s, (ng_index)t, 2.0/3, 1.0/3, x);
-        for (int c = 0; c < 3; ++c)
+        double x[3], c[3] = {0, 0, 0};
+        for (int k = 0; k < 3; ++k)
         {
-            y[c] = offsets[3*t + c];
-            for (int k = 0; k < 3; ++k)
+            for (int d = 0; d < 3; ++d)
             {
-                y[c] += m.points[3*m.triangles[3*t + k] + c]/3;
+                c[d] += m.points[3*m.triangles[3*t + k] + d]/3;
             }
         }
-        worst = fmax(worst, dist3(x, y));
+        for (int d = 0; d < 3; ++d)
+        {
+            x[d] = c[d] + offsets[3*t + d];
+        }
+        worst = fmax(worst, fabs(test_sphere_gap(x, 1.5)));
+        flat = fmax(flat, fabs(test_sphere_gap(c, 1.5)));
     }
-    REPORT("sphere, %zu triangles: smoothed centre vs Nagata patch %.3e", m.n_triangles, worst);
-    assert_true(worst < 1e-14);
+    REPORT("sphere, %zu triangles: centre error %.2e of the sagitta %.2e", m.n_triangles,
+           worst/flat, flat);
+    assert_true(worst < 1e-13*flat);
     free(offsets);
     free(start);
-    ng_surface_destroy(s);
     ng_shape_free(&m);
 }
 
@@ -282,9 +375,9 @@ static void test_crease_keeps_faces_flat(void **state)
     const ng_index corners[] = {0, 1, 2, 3, 1, 4, 5, 2};
     ng_body_faces b = {6, pts, 2, start, corners};
     double offsets[6];
-    assert_int_equal(ng_body_offsets(&b, 60, NULL, NULL, offsets), NG_OK);
+    assert_int_equal(ng_body_offsets(&b, 60, NULL, offsets), NG_OK);
     double crease = norm3(offsets) + norm3(offsets + 3);
-    assert_int_equal(ng_body_offsets(&b, 120, NULL, NULL, offsets), NG_OK);
+    assert_int_equal(ng_body_offsets(&b, 120, NULL, offsets), NG_OK);
     double rounded = norm3(offsets);
     REPORT("90-degree fold: offsets %.3e with featureAngle 60, %.3e with 120",
            crease, rounded);
@@ -301,26 +394,25 @@ static void test_empty_and_invalid(void **state)
     const ng_index corners[] = {0, 1};
     const double pts[] = {0, 0, 0, 1, 0, 0};
     ng_body_faces none = {0, NULL, 0, start, NULL};
-    assert_int_equal(ng_body_offsets(&none, 60, NULL, NULL, NULL), NG_OK);
+    assert_int_equal(ng_body_offsets(&none, 60, NULL, NULL), NG_OK);
     ng_body_faces line = {2, pts, 1, start, corners};
     double offsets[3];
-    assert_int_equal(ng_body_offsets(&line, 60, NULL, NULL, offsets), NG_ERR_INVALID);
+    assert_int_equal(ng_body_offsets(&line, 60, NULL, offsets), NG_ERR_INVALID);
     const double bad[] = {0, 0, 0, 1, 0, 0, NAN, 1, 0};
     const ng_index tri[] = {0, 1, 2};
     const ng_index tri_start[] = {0, 3};
     ng_body_faces nan = {3, bad, 1, tri_start, tri};
-    assert_int_equal(ng_body_offsets(&nan, 60, NULL, NULL, offsets), NG_ERR_NONFINITE);
+    assert_int_equal(ng_body_offsets(&nan, 60, NULL, offsets), NG_ERR_NONFINITE);
 }
 
 int run_body_tests(void)
 {
     const struct CMUnitTest tests[] =
     {
-        cmocka_unit_test(test_arc_centres_exact),
+        cmocka_unit_test(test_centres_exact_where_normals_are),
         cmocka_unit_test(test_open_boundary_matters),
-        cmocka_unit_test(test_irregular_arc_converges),
-        cmocka_unit_test(test_skewed_arc),
-        cmocka_unit_test(test_triangle_centre_is_nagata),
+        cmocka_unit_test(test_skewed_centres),
+        cmocka_unit_test(test_sphere_triangles_exact),
         cmocka_unit_test(test_crease_keeps_faces_flat),
         cmocka_unit_test(test_empty_and_invalid),
     };

@@ -6,9 +6,9 @@
  * inside the body's true surface by the chord's sagitta, which on a coarse
  * mesh is of the order of the contact's overlap itself (the paper's 5.2
  * contactor).  These routines smooth the body's boundary the way the tool
- * is smoothed: point normals from the faces, one Nagata edge curve per face
- * edge, and the offset from each face's corner mean to the centre of the
- * Nagata patch over the face.
+ * is smoothed, to the same order: point normals from the faces, corrected
+ * at open edges, and the offset from each face's corner mean to the point
+ * of the smoothed surface above it.
  *
  * The faces are polygons with any number of corners (2D: the quads across
  * the empty direction; 3D: quads, triangles, polyhedral faces), ordered so
@@ -20,7 +20,7 @@
  *   ng_body_open_points      which points lie on an open edge         (serial)
  *   ng_body_open_equations   open-boundary tilt equations, per point  (sum)
  *   ng_body_open_tilt        solve them: corrected open-point normals
- *   ng_body_surface_offsets  per face, the offset to its patch centre
+ *   ng_body_surface_offsets  per face, the offset to its smoothed centre
  *
  * ng_body_offsets runs them all for one processor's faces (serial).
  */
@@ -86,28 +86,27 @@ void ng_body_open_tilt(size_t n_points, const double *equations,
                        const unsigned char *open, double *normals);
 
 /*
- * Offset of each face's true (smoothed) centre from the mean of its corners,
- * into offsets (3 per face).  At each corner the normal is the point's
- * (unit, from the stages above), or the face's own where the two differ by
- * more than half the feature angle (a crease of the body keeps its faces
- * flat up to it).  Each edge gets its Nagata coefficient c (ng_edge_coeff,
- * guarded as on the tool, config NULL meaning the defaults), the edge curve
- * passing mid - c/4 at its middle, and the face's centre is
- *   mean of corners - w_n sum of c,   w_n = 1/(4 n sin^2(pi/n))
- * for n corners: 1/9 is the Nagata triangle at its centroid, 1/8 the Nagata
- * quadrilateral (Nagata 2005) at (1/2, 1/2), and in general the weight that
- * is exact for a regular n-gon on a sphere (to second order in its size).
+ * Offset of each face's true (smoothed) centre from the mean c of its
+ * corners, into offsets (3 per face): h N, along the normalised sum N of
+ * the corner normals, with h the mean over the corners k of
+ *   (x_k - c).(N + n_k) / (1 + N.n_k),
+ * where the circle through corner k with its normal meets that line
+ * (body.c derives it).  Exact on spheres, cylinders and circular arcs for
+ * any polygon whose corner normals are exact there.  At each corner the
+ * normal is the point's (unit, from the stages above), or the face's own
+ * where the two differ by more than half the feature angle [deg] (a crease
+ * of the body keeps its faces flat up to it).  NG_ERR_INVALID for a
+ * negative feature angle, and as ng_body_normal_sums for the faces.
  */
 ng_status ng_body_surface_offsets(const ng_body_faces *body,
                                   const double *normals, double feature_angle,
-                                  const ng_surface_config *config,
                                   double *offsets);
 
 /* All stages for one processor's faces: normals (3 per point, may be NULL)
- * and offsets (3 per face). */
+ * and offsets (3 per face).  NG_ERR_DEGENERATE where a point's normal sum
+ * is zero. */
 ng_status ng_body_offsets(const ng_body_faces *body, double feature_angle,
-                          const ng_surface_config *config, double *normals,
-                          double *offsets);
+                          double *normals, double *offsets);
 
 #ifdef __cplusplus
 }
