@@ -235,21 +235,72 @@ static ng_status neighbour_lists(const ng_body_faces *b, size_t **start_out,
     return NG_OK;
 }
 
-/* Whether point w is balanced along the unit direction u: then its summed
- * normal may anchor an arc condition along u. */
-static int balanced_along(const ng_body_faces *b, const size_t *start,
-                          const ng_index *list, size_t w, const double u[3])
+/*
+ * The outline's outward direction at each open point: the sum, over the
+ * sides (p, q) of the faces with both points open, of the unit
+ * (q - p) x n_mid, n_mid the points' mean normal (the face lies to the left
+ * of p -> q, right-handed about its normal).  A side two faces share is
+ * seen from them in opposite directions with the same normals, so the two
+ * cancel, whether the faces are on one processor or on two: the sum over
+ * processors is the serial sum, and only the outline's sides remain.
+ */
+ng_status ng_body_outline_directions(const ng_body_faces *b, const double *normals,
+                                     const unsigned char *open, double *dirs)
 {
-    double lo = 0, hi = 0;
-    for (size_t i = start[w]; i < start[w + 1]; ++i)
+    ng_status st = check_body(b);
+    if (st != NG_OK || (b->n_points && (!normals || !open || !dirs)))
     {
-        ng_widen_cos_range(b->points + 3*(size_t)list[i], b->points + 3*w, u, &lo, &hi);
+        return st != NG_OK ? st : NG_ERR_INVALID;
     }
-    return ng_balanced(lo, hi);
+    if (b->n_points)
+    {
+        memset(dirs, 0, 3*b->n_points*sizeof *dirs);
+    }
+    for (size_t f = 0; f < b->n_faces; ++f)
+    {
+        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            ng_index p = b->face_points[s + k], q = b->face_points[s + (k + 1)%m];
+            if (!open[p] || !open[q])
+            {
+                continue;
+            }
+            double d[3], mid[3], out[3];
+            ng_sub(b->points + 3*(size_t)q, b->points + 3*(size_t)p, d);
+            ng_axpy(normals + 3*(size_t)p, 1, normals + 3*(size_t)q, mid);
+            ng_cross(d, mid, out);
+            if (ng_normalise(out) > 0)
+            {
+                ng_axpy(dirs + 3*(size_t)p, 1, out, dirs + 3*(size_t)p);
+                ng_axpy(dirs + 3*(size_t)q, 1, out, dirs + 3*(size_t)q);
+            }
+        }
+    }
+    return NG_OK;
+}
+
+/* Whether point w's summed normal may anchor an arc condition along the
+ * unit direction u: w is inside the patch, or on its outline with u along
+ * it (within asin(NG_BALANCED_SIN) = 37 degrees), where its normal sees
+ * faces on both sides along u.  Decided from the open flags and outline
+ * directions, which are the same on every processor. */
+#define NG_BALANCED_SIN 0.6
+
+static int anchors_along(const unsigned char *open, const double *dirs, size_t w,
+                         const double u[3])
+{
+    if (!open[w])
+    {
+        return 1;
+    }
+    double len = ng_norm(dirs + 3*w);
+    return len < 1e-6 || fabs(ng_dot(dirs + 3*w, u)) < NG_BALANCED_SIN*len;
 }
 
 ng_status ng_body_open_equations(const ng_body_faces *b, const double *normals,
-                                 const unsigned char *open, double *eq)
+                                 const unsigned char *open, const double *dirs,
+                                 double *eq)
 {
     size_t *start;
     ng_index *list;
@@ -269,7 +320,7 @@ ng_status ng_body_open_equations(const ng_body_faces *b, const double *normals,
             size_t w = (size_t)list[i];
             double d[3];
             ng_sub(b->points + 3*w, b->points + 3*v, d);
-            if (ng_normalise(d) > 0 && balanced_along(b, start, list, w, d))
+            if (ng_normalise(d) > 0 && anchors_along(open, dirs, w, d))
             {
                 add_arc_condition(b->points + 3*v, b->points + 3*w,
                                   normals + 3*v, normals + 3*w, eq + 5*v);
@@ -382,8 +433,9 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
     size_t n = b->n_points;
     double *own = normals ? normals : malloc(3*(n ? n : 1)*sizeof *own);
     double *eq = malloc(5*(n ? n : 1)*sizeof *eq);
+    double *dirs = malloc(3*(n ? n : 1)*sizeof *dirs);
     unsigned char *open = malloc(n ? n : 1);
-    if (!own || !eq || !open)
+    if (!own || !eq || !dirs || !open)
     {
         st = NG_ERR_NOMEM;
     }
@@ -402,10 +454,14 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
     {
         st = ng_body_open_points(b, open);
     }
+    if (st == NG_OK)
+    {
+        st = ng_body_outline_directions(b, own, open, dirs);
+    }
     for (int sweep = 0; st == NG_OK && sweep < NG_BODY_OPEN_SWEEPS; ++sweep)
     {
         memset(eq, 0, 5*n*sizeof *eq);
-        st = ng_body_open_equations(b, own, open, eq);
+        st = ng_body_open_equations(b, own, open, dirs, eq);
         if (st == NG_OK)
         {
             ng_body_open_tilt(n, eq, open, own);
@@ -420,6 +476,7 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
         free(own);
     }
     free(eq);
+    free(dirs);
     free(open);
     return st;
 }

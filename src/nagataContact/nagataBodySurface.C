@@ -107,8 +107,17 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::pointNormals
     syncTools::syncPointList(mesh, meshPoints, normals, plusEqOp<vector>(), vector::zero);
     normals /= max(mag(normals), VSMALL);
 
-    // The open points' arc correction, its equations (m00 m01 m11 | r0 r1)
-    // summed over processors
+    // The outline's directions and the open points' arc correction, its
+    // equations (m00 m01 m11 | r0 r1), each summed over processors
+    vectorField outline(normals.size());
+    check
+    (
+        ng_body_outline_directions
+        (
+            &body, normals.cdata()->cdata(), open_.cdata(), outline.data()->data()
+        )
+    );
+    syncTools::syncPointList(mesh, meshPoints, outline, plusEqOp<vector>(), vector::zero);
     List<scalar> equations(5*normals.size());
     vectorField m(normals.size()), r(normals.size());
     for (int sweep = 0; sweep < NG_BODY_OPEN_SWEEPS; ++sweep)
@@ -118,7 +127,8 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::pointNormals
         (
             ng_body_open_equations
             (
-                &body, normals.cdata()->cdata(), open_.cdata(), equations.data()
+                &body, normals.cdata()->cdata(), open_.cdata(),
+                outline.cdata()->cdata(), equations.data()
             )
         );
         forAll(m, i)

@@ -275,11 +275,11 @@ static void test_open_boundary_matters(void **state)
  * Every point moved on its own (skewed, non-planar quads; three seeds).
  * With exact normals the centres are exact (checked here); with the body's
  * own normals they are not: Max's sums are exact on spheres whatever the
- * points, but on a cylinder meshed so they err by about a degree at
- * 15-degree faces, more at the open outline, and the centres by a few per
- * cent of the sagitta inside and a quarter at the outline, converging at
- * second order only.  Measured as the limit it is; better normals for
- * skewed body meshes are still to come.
+ * points (the centres err by under 1% of the sagitta, at the outline), but
+ * on a cylinder meshed so they err by about a degree at 15-degree faces,
+ * and the centres by 5-10% of the sagitta, hardly converging.  Measured as
+ * the limit it is; better normals for skewed body meshes are still to
+ * come.
  */
 static void test_skewed_centres(void **state)
 {
@@ -289,10 +289,10 @@ static void test_skewed_centres(void **state)
         double rel[3], order;
         body_shape sphere = {SPHERE, 3.01, 0, 0.3, 1, seed, 0, 0};
         centre_errors(sphere, "skewed", rel, &order);
-        assert_true(rel[1] < 0.5 && rel[2] < 0.5);
+        assert_true(rel[1] < 0.03 && rel[2] < 0.01);
         body_shape cylinder = {CYLINDER, 3.01, 0, 0.3, 1, seed, 0, 0};
         centre_errors(cylinder, "skewed", rel, &order);
-        assert_true(rel[1] < 0.5 && rel[2] < 0.5);
+        assert_true(rel[1] < 0.3 && rel[2] < 0.3);
 
         cylinder.n_u = cylinder.n_v = 8;
         cylinder.angle = 15*TEST_PI/180;

@@ -18,6 +18,7 @@
  *
  *   ng_body_normal_sums      per point, Max-weighted face normals     (sum)
  *   ng_body_open_points      which points lie on an open edge         (serial)
+ *   ng_body_outline_directions  the outline's outward directions      (sum)
  *   ng_body_open_equations   open-boundary tilt equations, per point  (sum)
  *   ng_body_open_tilt        solve them: corrected open-point normals
  *   ng_body_surface_offsets  per face, the offset to its smoothed centre
@@ -64,6 +65,13 @@ ng_status ng_body_normal_sums(const ng_body_faces *body, double *sums);
  * has a second face on it, which the caller decides. */
 ng_status ng_body_open_points(const ng_body_faces *body, unsigned char *open);
 
+/* The outline's outward direction at each open point (3 per point, not
+ * unit; summed over processors it is the serial one: the sides a processor
+ * boundary opens cancel, body.c).  normals: unit, 3 per point; open from
+ * ng_body_open_points, or its parallel equivalent. */
+ng_status ng_body_outline_directions(const ng_body_faces *body, const double *normals,
+                                     const unsigned char *open, double *dirs);
+
 /*
  * The open-boundary correction.  An open point's summed normal sees the
  * faces on one side only: first-order wrong (half a face's turn on a curved
@@ -71,14 +79,18 @@ ng_status ng_body_open_points(const ng_body_faces *body, unsigned char *open);
  * order, so (n_v + n_w).d = 0 with d the unit edge direction.  The open
  * point's normal n0 is tilted, n = n0 + x0 t1 + x1 t2 (t1, t2 a tangent
  * basis of n0), to satisfy this in least squares over its face edges, each
- * edge counting once per face and only where w has neighbours on both sides
- * along d (its own normal is balanced along d, not one-sided): adds
- * m00 m01 m11 r0 r1 of the normal equations into equations (5 per point;
- * zero them before the first face).  normals: unit, 3 per point.
+ * edge counting once per face and only where w's own normal is balanced
+ * along d: w inside the patch, or on the outline with d within 37 degrees
+ * of it (dirs, from ng_body_outline_directions, summed): adds m00 m01 m11
+ * r0 r1 of the normal equations into equations (5 per point; zero them
+ * before the first face).  normals: unit, 3 per point.  Every input is the
+ * same on every processor, so the equations summed over processors are the
+ * serial ones.
  */
 ng_status ng_body_open_equations(const ng_body_faces *body,
                                  const double *normals,
-                                 const unsigned char *open, double *equations);
+                                 const unsigned char *open, const double *dirs,
+                                 double *equations);
 
 /* Solve the summed equations and tilt the open points' normals (a tilt
  * beyond about 35 degrees is no tilt: the normal is kept). */
