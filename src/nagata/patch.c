@@ -369,14 +369,19 @@ static void arc_derivative(const double net[30], const double b[3], const double
  * (arc_derivative).  The three are solved in least squares together with
  * 1e-3 of |P111 - P_PN|^2: where the midpoint normals are nearly parallel (a
  * nearly flat patch) they fix the centre's height and PN its tangential
- * place.  Crease edges give no condition.
+ * place.  Crease edges give no condition, nor do the edges the handles'
+ * guard straightened: their end normals disagree with the chord (a cone's
+ * generator from its tip, where the tip's normal is the axis), so their
+ * mean is no normal of the surface, and asked of the patch it bulges the
+ * triangle out between its straight edges (by 3.5% of the length of
+ * OpenFOAM's simpleShapes cone).
  */
 static void arc_midpoint_normals(const ng_surface *s, size_t t, double net[30])
 {
     double M[3][3] = {{0}}, r[3] = {0, 0, 0}, weight = 0;
     for (int k = 0; k < 3; ++k)
     {
-        if (s->edge_flags[s->tri_edges[3*t + k]] & NG_EDGE_CREASE)
+        if (s->edge_flags[s->tri_edges[3*t + k]] & (NG_EDGE_CREASE | NG_EDGE_GUARDED))
         {
             continue;
         }

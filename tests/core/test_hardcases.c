@@ -588,6 +588,88 @@ static void test_collapsed_parametrisation(void **state)
     ng_surface_destroy(both);
 }
 
+/* Signed distance to the solid cone of tip (0.5, 0, 0), base disc of radius
+ * 0.5 at x = -0.5 (OpenFOAM's simpleShapes cone.stl), positive outside. */
+static double cone_gap(const double x[3], double unused)
+{
+    (void)unused;
+    double r = hypot(x[1], x[2]);
+    double ex = -1, er = 0.5, len2 = ex*ex + er*er;
+    double t = fmin(1, fmax(0, ((x[0] - 0.5)*ex + r*er)/len2));
+    double slant = hypot(x[0] - 0.5 - t*ex, r - t*er);
+    double base = hypot(x[0] + 0.5, r - fmin(r, 0.5));
+    int inside = x[0] >= -0.5 && r <= 0.5*(0.5 - x[0]);
+    return inside ? -fmin(slant, base) : fmin(slant, base);
+}
+
+/*
+ * A CAD cone, meshed as simpleShapes' cone.stl is: the tip, 60 rim points,
+ * 60 slivers from the tip and the base disc as a fan of 58 slivers.  The tip
+ * is a point where the normals of the generators' triangles span 127
+ * degrees, so the tip's one normal (the axis) disagrees with every edge
+ * from it, and the rim is a crease.  Every model must stay within the flat
+ * facets' own distance of the true cone (their chords inside it by the
+ * 6-degree sagitta), and none may bulge out of it by more than a small part
+ * of that.
+ */
+static void test_cad_cone(void **state)
+{
+    (void)state;
+    enum { N = 60 };
+    ng_shape m = {N + 1, 2*N - 2, malloc(3*(N + 1)*sizeof(double)),
+                  malloc(3*(2*N - 2)*sizeof(ng_index)), NULL};
+    m.points[0] = 0.5;
+    m.points[1] = m.points[2] = 0;
+    for (int i = 0; i < N; ++i)
+    {
+        double a = 2*TEST_PI*i/N;
+        m.points[3*(i + 1)] = -0.5;
+        m.points[3*(i + 1) + 1] = 0.5*cos(a);
+        m.points[3*(i + 1) + 2] = 0.5*sin(a);
+    }
+    ng_index *t = m.triangles;
+    for (int i = 0; i < N; ++i, t += 3)
+    {
+        t[0] = 0;
+        t[1] = (ng_index)(1 + i);
+        t[2] = (ng_index)(1 + (i + 1)%N);
+    }
+    for (int i = 1; i < N - 1; ++i, t += 3)
+    {
+        t[0] = 1;
+        t[1] = (ng_index)(1 + (i + 1));
+        t[2] = (ng_index)(1 + i);
+    }
+    double sagitta = 0.5*(1 - cos(TEST_PI/N));
+    const ng_surface_model models[] = {NG_MODEL_FLAT, NG_MODEL_NAGATA, NG_MODEL_ARC};
+    const char *names[] = {"flat", "nagata", "arc"};
+    for (int k = 0; k < 3; ++k)
+    {
+        ng_surface *s = test_build(&m, models[k], NG_NORMALS_JET);
+        double outside = 0, inside = 0;
+        for (size_t p = 0; p < ng_surface_n_triangles(s); ++p)
+        {
+            for (int i = 0; i <= 16; ++i)
+            {
+                for (int j = 0; j <= i; ++j)
+                {
+                    double x[3];
+                    ng_patch_point(s, (ng_index)p, i/16.0, j/16.0, x);
+                    double g = cone_gap(x, 0);
+                    outside = fmax(outside, g);
+                    inside = fmax(inside, -g);
+                }
+            }
+        }
+        REPORT("cone.stl-like cone, %s: %.2e outside, %.2e inside the cone (6-degree sagitta %.2e)",
+               names[k], outside, inside, sagitta);
+        assert_true(inside < 1.01*sagitta);
+        assert_true(outside < 0.01*sagitta);
+        ng_surface_destroy(s);
+    }
+    ng_shape_free(&m);
+}
+
 int run_hardcase_tests(void)
 {
     const struct CMUnitTest tests[] = {
@@ -600,6 +682,7 @@ int run_hardcase_tests(void)
         cmocka_unit_test(test_near_antiparallel_normals),
         cmocka_unit_test(test_crease),
         cmocka_unit_test(test_crease_tangent_edges),
+        cmocka_unit_test(test_cad_cone),
         cmocka_unit_test(test_collapsed_parametrisation),
     };
     return cmocka_run_group_tests_name("hard cases", tests, NULL, NULL);
