@@ -8,7 +8,8 @@ Description
     Builds a rigid tool surface as the nagataContact boundary condition does
     (same keywords, as options) and reports what it found: triangles, edges,
     open boundary edges, creases, guarded edges, the largest and mean
-    distance between the flat and the smoothed surface, and an estimate of
+    distance from the smoothed surface to the flat one (closest points), and
+    an estimate of
     the smoothed surface's own error.  Writes the smoothed surface refined
     n x n per triangle as <output>.vtk and <output>.stl, so it can be looked
     at before running.
@@ -30,10 +31,12 @@ Usage
 Note
     The error estimate is a length: the largest distance from the smoothed
     surface to the same file smoothed by the other curved model (nagata <->
-    arc) and by other vertex normals (jet <-> max); where the two differ, at
-    least one is that far off the true surface.  With -overlap it warns when
+    arc) and by other vertex normals (jet <-> max), where the two differ at
+    least one is that far off the true surface; and the sagitta the normals
+    imply across the edges every model keeps straight (creases, guarded
+    edges: a cone's rim), which no comparison of models sees.  With -overlap it warns when
     the estimate is more than a tenth of the overlap (the contact force then
-    depends on the tool mesh).
+    depends on the tool mesh), saying which of the two disagrees most.
 
 \*---------------------------------------------------------------------------*/
 
@@ -45,12 +48,23 @@ Note
 
 using namespace Foam;
 
-// The largest distance from points of surf (an n x n sample of every
-// patch) to the surface other, by closest-point projection within radius.
-static scalar spread(const ng_surface* surf, const ng_surface* other,
-                     const label n, const scalar radius)
+// The largest and mean distance from points of surf (an n x n sample of
+// every patch) to the surface other, by closest-point projection within
+// radius: how far apart the two surfaces are, not their points at the same
+// local coordinates (which slide along a surface as its model changes)
+static void distances
+(
+    const ng_surface* surf,
+    const ng_surface* other,
+    const label n,
+    const scalar radius,
+    scalar& maxDist,
+    scalar& meanDist
+)
 {
-    scalar worst = 0;
+    scalar sum = 0;
+    label k = 0;
+    maxDist = 0;
     for (size_t t = 0; t < ng_surface_n_triangles(surf); ++t)
     {
         for (label i = 0; i <= n; ++i)
@@ -61,75 +75,41 @@ static scalar spread(const ng_surface* surf, const ng_surface* other,
                 ng_patch_point(surf, ng_index(t), scalar(i)/n, scalar(j)/n, x);
                 ng_projection p;
                 ng_project_point(other, x, radius, ng_index(t), nullptr, &p);
-                worst = max(worst, scalar(p.distance));
+                maxDist = max(maxDist, scalar(p.distance));
+                sum += p.distance;
+                ++k;
             }
         }
     }
-    return worst;
+    meanDist = sum/max(k, label(1));
 }
 
 
-// surf's file built again with one setting changed
+static scalar spread
+(
+    const ng_surface* surf,
+    const ng_surface* other,
+    const label n,
+    const scalar radius
+)
+{
+    scalar maxDist, meanDist;
+    distances(surf, other, n, radius, maxDist, meanDist);
+    return maxDist;
+}
+
+
+// surf's file built again with the configuration cfg
 static ng_surface* rebuilt
 (
     const triSurface& tri,
     const fileName& file,
-    ng_surface_config cfg,
-    const dictionary& dict,
-    const bool otherModel
+    const ng_surface_config& cfg,
+    const dictionary& dict
 )
 {
-    if (otherModel)
-    {
-        cfg.model = cfg.model == NG_MODEL_ARC ? NG_MODEL_NAGATA : NG_MODEL_ARC;
-    }
-    else
-    {
-        cfg.normals = cfg.normals == NG_NORMALS_JET ? NG_NORMALS_MAX : NG_NORMALS_JET;
-    }
     ng_surface_info info;
     return nagataRigidSurface::build(tri, file, cfg, dict, info);
-}
-
-
-// The largest and mean distance between refined (nagataRigidSurface::refined
-// of surf, n per edge) and the flat triangles at the same local coordinates.
-// The corners are surf's own (ng_surface_triangle): the build may have
-// flipped triangles of tri oriented against their neighbours, and (eta, zeta)
-// follow the corner order of the patch, not of the file.
-static void flatDistance
-(
-    const ng_surface* surf,
-    const triSurface& tri,
-    const triSurface& refined,
-    const label n,
-    scalar& maxDist,
-    scalar& meanDist
-)
-{
-    scalar sumDist = 0;
-    label k = 0;
-    maxDist = 0;
-    forAll(tri, t)
-    {
-        ng_index v[3];
-        ng_surface_triangle(surf, ng_index(t), v);
-        const point& a = tri.points()[v[0]];
-        const point& b = tri.points()[v[1]];
-        const point& c = tri.points()[v[2]];
-        for (label i = 0; i <= n; ++i)
-        {
-            for (label j = 0; j <= i; ++j)
-            {
-                const scalar eta = scalar(i)/n, zeta = scalar(j)/n;
-                const point flat = a*(1 - eta) + b*(eta - zeta) + c*zeta;
-                const scalar d = mag(refined.points()[k++] - flat);
-                maxDist = max(maxDist, d);
-                sumDist += d;
-            }
-        }
-    }
-    meanDist = sumDist/max(k, label(1));
 }
 
 
@@ -148,19 +128,23 @@ static void reportErrorEstimate
 )
 {
     const scalar radius = 2*info.mean_edge_length;
-    ng_surface* byModel = rebuilt(tri, file, cfg, dict, true);
-    ng_surface* byNormals = rebuilt(tri, file, cfg, dict, false);
+    ng_surface_config otherModel = cfg, otherNormals = cfg;
+    otherModel.model = cfg.model == NG_MODEL_ARC ? NG_MODEL_NAGATA : NG_MODEL_ARC;
+    otherNormals.normals = cfg.normals == NG_NORMALS_JET ? NG_NORMALS_MAX : NG_NORMALS_JET;
+    ng_surface* byModel = rebuilt(tri, file, otherModel, dict);
+    ng_surface* byNormals = rebuilt(tri, file, otherNormals, dict);
     const scalar modelSpread = spread(surf, byModel, n, radius);
     const scalar normalsSpread = spread(surf, byNormals, n, radius);
     ng_surface_destroy(byModel);
     ng_surface_destroy(byNormals);
-    const scalar estimate = max(modelSpread, normalsSpread);
+    const scalar straightSpread = ng_surface_straight_edge_error(surf);
+    const scalar estimate = max(max(modelSpread, normalsSpread), straightSpread);
     Info<< "    error estimate " << estimate << " (to surfaceModel "
         << nagataRigidSurface::modelNames()
            [cfg.model == NG_MODEL_ARC ? NG_MODEL_NAGATA : NG_MODEL_ARC]
         << ": " << modelSpread << ", to pointNormals "
         << (cfg.normals == NG_NORMALS_JET ? "max" : "jet") << ": "
-        << normalsSpread << ")" << nl;
+        << normalsSpread << ", at straight edges: " << straightSpread << ")" << nl;
     if (!args.found("overlap"))
     {
         return;
@@ -180,7 +164,17 @@ static void reportErrorEstimate
             << estimate << " off the true surface, "
             << 100*estimate/overlap << "% of the overlap " << overlap
             << ": the contact force will depend on the tool mesh."
-            << " Refine the surface file, or try -surfaceModel arc"
+            << (
+                   straightSpread >= max(modelSpread, normalsSpread)
+                 ? " Most of it is at edges every model keeps straight"
+                   " (creases, guarded edges) that the normals say are"
+                   " curved, as along a rim: refine the surface file there"
+                 : modelSpread >= normalsSpread
+                 ? " The surface models disagree most: refine the surface"
+                   " file where its facets turn by large angles"
+                 : " The vertex normals decide it: refine the surface file,"
+                   " or give exact normals (-pointNormals file)"
+               )
             << nl << endl;
     }
 }
@@ -227,21 +221,25 @@ static string optionKeywords(const argList& args)
 }
 
 
-// What the build found, and the distance of the refined surface to the
-// flat triangles at the same local coordinates
+// What the build found, and the distance from the smoothed surface to the
+// flat triangles
 static void reportSurface
 (
     const ng_surface* surf,
     const triSurface& tri,
-    const triSurface& refined,
     const fileName& file,
     const ng_surface_config& cfg,
+    const dictionary& dict,
     const ng_surface_info& info,
     const label n
 )
 {
+    ng_surface_config flatCfg = cfg;
+    flatCfg.model = NG_MODEL_FLAT;
+    ng_surface* flat = rebuilt(tri, file, flatCfg, dict);
     scalar maxDist = 0, meanDist = 0;
-    flatDistance(surf, tri, refined, n, maxDist, meanDist);
+    distances(surf, flat, n, 2*info.mean_edge_length, maxDist, meanDist);
+    ng_surface_destroy(flat);
 
     Info<< "surface " << file << nl
         << "    triangles      " << tri.size() << nl
@@ -302,8 +300,8 @@ int main(int argc, char *argv[])
     ng_surface_info info;
     ng_surface* surf = nagataRigidSurface::build(tri, file, cfg, dict, info);
 
+    reportSurface(surf, tri, file, cfg, dict, info, n);
     const triSurface refined(nagataRigidSurface::refined(surf, n));
-    reportSurface(surf, tri, refined, file, cfg, info, n);
     reportErrorEstimate(surf, tri, file, cfg, dict, info, n, args);
     writeRefined(refined, file, n, args);
 

@@ -679,6 +679,52 @@ void ng_patch_point(const ng_surface *s, ng_index t, double eta, double zeta,
     ng_patch_point_at(s, t, eta, zeta, x);
 }
 
+/*
+ * The error the smoothing leaves at the edges it keeps straight: a crease
+ * edge, or one the guard straightened (arc) or bent less than its normals
+ * ask (Nagata).  Where each side's corner normals are consistent with the
+ * edge (within 30 degrees of normal to it) they still say how it bends: a
+ * circular arc whose end normals lean along the unit chord u by n0.u and
+ * n1.u turns by theta = asin(n0.u) - asin(n1.u), with the sagitta
+ * |d| tan(theta/4)/2 (a cone's rim, 6-degree facets: 6.8e-4 of its radius).
+ * Normals that lean further (a cone's tip, whose normal is its axis, on
+ * the generators) say nothing of the edge.  The largest such sagitta less
+ * the edge's own midpoint deviation, over both sides of every such edge.
+ */
+double ng_surface_straight_edge_error(const ng_surface *s)
+{
+    static const double mid[3][2] = {{0.5, 0}, {1, 0.5}, {0.5, 0.5}};
+    double worst = 0;
+    for (size_t t = 0; t < s->n_tris; ++t)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            if (!(s->edge_flags[s->tri_edges[3*t + k]] & (NG_EDGE_CREASE | NG_EDGE_GUARDED)))
+            {
+                continue;
+            }
+            const double *x0 = s->points + 3*(size_t)s->tris[3*t + k];
+            const double *x1 = s->points + 3*(size_t)s->tris[3*t + (k + 1)%3];
+            const double *n0 = s->normals + 3*(size_t)s->corner_normal[3*t + k];
+            const double *n1 = s->normals + 3*(size_t)s->corner_normal[3*t + (k + 1)%3];
+            double d[3], u[3], chord[3], x[3], dev[3];
+            ng_sub(x1, x0, d);
+            memcpy(u, d, sizeof u);
+            double len = ng_normalise(u), a0 = ng_dot(n0, u), a1 = ng_dot(n1, u);
+            if (!(len > 0) || !(fabs(a0) < 0.5) || !(fabs(a1) < 0.5))
+            {
+                continue;
+            }
+            double theta = asin(a0) - asin(a1);
+            ng_axpy(x0, 0.5, d, chord);
+            ng_patch_point_at(s, (ng_index)t, mid[k][0], mid[k][1], x);
+            ng_sub(x, chord, dev);
+            worst = fmax(worst, 0.5*len*tan(0.25*fabs(theta)) - ng_norm(dev));
+        }
+    }
+    return worst;
+}
+
 void ng_patch_point_at(const ng_surface *s, ng_index t, double eta, double zeta,
                        double x[3])
 {

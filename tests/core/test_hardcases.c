@@ -661,10 +661,18 @@ static void test_cad_cone(void **state)
                 }
             }
         }
-        REPORT("cone.stl-like cone, %s: %.2e outside, %.2e inside the cone (6-degree sagitta %.2e)",
-               names[k], outside, inside, sagitta);
+        /* every model keeps the rim (a crease) and the generators (the
+         * tip's normal disagrees with them) straight: the error left is
+         * the rim's, which the straight-edge estimate must see */
+        double estimate = ng_surface_straight_edge_error(s);
+        REPORT("cone.stl-like cone, %s: %.2e outside, %.2e inside the cone (6-degree sagitta %.2e); "
+               "straight-edge error estimate %.2e", names[k], outside, inside, sagitta, estimate);
         assert_true(inside < 1.01*sagitta);
         assert_true(outside < 0.01*sagitta);
+        if (models[k] != NG_MODEL_FLAT)
+        {
+            assert_true(estimate > 0.9*inside && estimate < 1.5*inside);
+        }
         ng_surface_destroy(s);
     }
     ng_shape_free(&m);

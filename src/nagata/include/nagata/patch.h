@@ -58,6 +58,13 @@ ng_edge_guard ng_arc_handles(const double x0[3], const double x1[3],
                              const double n0[3], const double n1[3],
                              double h0[3], double h1[3]);
 
+/* The error the smoothing leaves at the edges it keeps straight (creases,
+ * guarded edges): over both sides of each, the sagitta of the circular arc
+ * its corner normals span across it, |d| tan(theta/4)/2, less the edge's own
+ * midpoint deviation; the largest, >= 0 (patch.c).  Comparing surface
+ * models cannot see it: they all keep such an edge straight. */
+double ng_surface_straight_edge_error(const ng_surface *surface);
+
 /* Evaluate patch t at (eta, zeta) (any values; the patch domain is
  * 0 <= zeta <= eta <= 1). */
 void ng_patch_evaluate(const ng_surface *surface, ng_index t,
