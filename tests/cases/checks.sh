@@ -467,6 +467,32 @@ check_half_tube_calculix()
         }' ccx384/summary ccx768/summary
 }
 
+# Where the gap is measured, on the paper's 5.2 contactor (the tutorial's
+# convergence study, pressing only, frictionless, contactor cells times 1
+# and 2): at penaltyScale 1000 (what is left is the mesh's) the gap on the
+# body's smoothed surface gives a force that hardly moves with the mesh
+# (within 0.3% from 5x4x5 to 10x8x10; measured 0.09%) and is within 1% of
+# CalculiX's (node to surface, 1536 facets, same penalty) extrapolated to
+# the continuum from the same two meshes (measured -0.6%), where CalculiX's
+# nodes and the condition's point gaps are above it on the 5x4x5 mesh (a
+# coarse node-to-surface contact is stiff: measured +1.5% and +3.2%); at
+# penaltyScale 10 the penalty's own compliance is printed.
+check_half_tube_convergence()
+{
+    cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean > /dev/null 2>&1
+    ./convergence -refine "1 2" -calculix "0 1" > log.convergence 2>&1 || { tail -n 20 log.convergence; return 1; }
+    awk -F, 'NR > 1 { f[$1 "-" $2 "-" $3 "-" $4] = $5 }
+        END {
+            s1 = f["finiteVolume-surface-1-1000"]; s2 = f["finiteVolume-surface-2-1000"]
+            c1 = f["CalculiX-nodes-1-1000"]; c2 = f["CalculiX-nodes-2-1000"]
+            p1 = f["finiteVolume-points-1-1000"]; q1 = f["finiteVolume-surface-1-10"]
+            limit = (4*c2 - c1)/3
+            printf "penaltyScale 1000: surface 5x4x5 %.5g, 10x8x10 %.5g (%+.2f%%); CalculiX extrapolated %.5g (5x4x5 %.5g, 10x8x10 %.5g): surface %+.2f%%, CalculiX 5x4x5 %+.2f%%, points 5x4x5 %+.2f%%; penaltyScale 10: surface 5x4x5 %+.2f%%\n", \
+                s1, s2, 100*(s1/s2 - 1), limit, c1, c2, 100*(s1/limit - 1), 100*(c1/limit - 1), 100*(p1/limit - 1), 100*(q1/limit - 1)
+            exit !((s1/s2 - 1)^2 < 0.003^2 && (s1/limit - 1)^2 < 0.01^2 && c1 > limit && p1 > limit)
+        }' convergence.csv
+}
+
 # OpenFOAM's solver performance record: the condition keeps only the latest
 # solve of each time step in it (its bookkeeping is quadratic in the outer
 # iterations otherwise).  The compressed tube (B-nagata) with

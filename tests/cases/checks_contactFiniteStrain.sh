@@ -56,9 +56,9 @@ check_compressed_block()
 # normal force (NLGEOM over linear) must agree between the two codes to
 # 0.15% of the force, and be there (above 0.2%); |Ft|/|Fn| within 1% of
 # CalculiX's.  The mean force itself differs by the same amount as in the
-# linear runs (the finite-volume and finite-element discretisations of the
-# 100-cell contactor and the 384-facet tube, halfTubeCalculix), reported and
-# bounded by 5%.
+# linear runs (CalculiX's coarse node-to-surface contact is stiff, the
+# penalty soft, and its 384 facets add: halfTubeConvergence,
+# halfTubeCalculix), reported and bounded by 5%.
 check_half_tube_finite_strain()
 {
     cp -r "$top/tutorials/halfTubeSliding" . && cd halfTubeSliding && ./Allclean > /dev/null 2>&1
