@@ -493,6 +493,47 @@ check_half_tube_convergence()
         }' convergence.csv
 }
 
+# A sharp CAD tool: OpenFOAM's own simpleShapes cone.stl (mesh/foamyHexMesh,
+# from the source tree Allwmake fetched), turned tip down and scaled to 6 mm,
+# pressed 2 mm into a 3D block in 4 steps with each surfaceModel.  Every
+# step converges (no step uses all of nCorrectors; arc took more than 19000
+# outer iterations in its first step when it bulged off the cone) and
+# arc's and flat's forces are within 1% of nagata's at every step
+# (measured 2e-5: on this cone every model keeps its edges straight).
+check_cone_press()
+{
+    force_magnitude() { awk '!/^#/ { print sqrt($5^2 + $6^2 + $7^2) }' "$1/postProcessing/contact/0/top.dat"; }
+    local tutorials="" t
+    for t in "$top/build/OpenFOAM-v1912/tutorials" "${FOAM_TUTORIALS:-}" "${WM_PROJECT_DIR:-}/tutorials"
+    do
+        [ -s "$t/mesh/foamyHexMesh/simpleShapes/constant/triSurface/cone.stl" ] && { tutorials="$t"; break; }
+    done
+    [ -n "$tutorials" ] || { echo "FAIL: no OpenFOAM tutorials with simpleShapes/cone.stl (run ./Allwmake)"; return 1; }
+    mkdir -p constant/triSurface
+    # (x, y, z) -> 6 mm (-y, z, 0.5 - x): a rotation, the tip (x = 0.5) at the origin
+    awk '/vertex/ { printf "   vertex %.10g %.10g %.10g\n", -0.006*$3, 0.006*$4, 0.006*(0.5 - $2); next } { print }' \
+        "$tutorials/mesh/foamyHexMesh/simpleShapes/constant/triSurface/cone.stl" > constant/triSurface/cone.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    local m
+    for m in nagata arc flat
+    do
+        mkdir $m && cp -r 0 constant system $m/ || return 1
+        foamDictionary -entry boundaryField.top.surfaceModel -set $m $m/0/D > /dev/null
+        (cd $m && solidDisplacementFoam > log.solidDisplacementFoam 2>&1) || { tail -n 20 $m/log.solidDisplacementFoam; return 1; }
+        if grep -q "reached the last" $m/log.solidDisplacementFoam
+        then
+            echo "FAIL: $m: a step used all of nCorrectors"
+            return 1
+        fi
+    done
+    paste -d' ' <(force_magnitude nagata) <(force_magnitude arc) <(force_magnitude flat) | awk '
+        { n++; f = $1; for (i = 2; i <= 3; i++) { d = ($i - f)/f; if (d < 0) d = -d; if (d > worst) worst = d } }
+        END {
+            printf "cone.stl pressed 2 mm in %d steps, each model converged; |Fn| at the end %.6g N (nagata), arc and flat within %.1e of nagata at every step\n", n, f, worst
+            exit !(n == 4 && f > 0 && worst < 0.01)
+        }'
+}
+
 # OpenFOAM's solver performance record: the condition keeps only the latest
 # solve of each time step in it (its bookkeeping is quadratic in the outer
 # iterations otherwise).  The compressed tube (B-nagata) with
