@@ -13,8 +13,9 @@ Description
 Note
     Point normals are Max-weighted sums of the face normals, summed over
     processors; points on the patch's open edges (edges of one face, over
-    all processors) get the arc correction of the core, their equations
-    summed over processors too.  A corner whose point normal is more than
+    all processors) get the arc correction of the core, its outline
+    directions and equations summed over processors too, so that every
+    decomposition gives the serial normals.  A corner whose point normal is more than
     half the feature angle off its face's keeps the face's own normal (a
     crease of the body stays sharp).
 
