@@ -188,53 +188,6 @@ static void add_arc_condition(const double *xv, const double *xw,
     eq[4] += a1*r;
 }
 
-/* Point-to-neighbour lists (CSR) over the face edges: each face adds, at
- * each corner, the two corners next to it (an interior edge twice). */
-static ng_status neighbour_lists(const ng_body_faces *b, size_t **start_out,
-                                 ng_index **list_out)
-{
-    size_t n = b->n_points;
-    size_t *start = calloc(n + 1, sizeof *start);
-    size_t total = 2*((size_t)b->face_start[b->n_faces] - (size_t)b->face_start[0]);
-    ng_index *list = malloc((total ? total : 1)*sizeof *list);
-    if (!start || !list)
-    {
-        free(start);
-        free(list);
-        return NG_ERR_NOMEM;
-    }
-    for (size_t k = (size_t)b->face_start[0]; k < (size_t)b->face_start[b->n_faces]; ++k)
-    {
-        start[b->face_points[k] + 1] += 2;
-    }
-    for (size_t v = 0; v < n; ++v)
-    {
-        start[v + 1] += start[v];
-    }
-    size_t *fill = malloc((n ? n : 1)*sizeof *fill);
-    if (!fill)
-    {
-        free(start);
-        free(list);
-        return NG_ERR_NOMEM;
-    }
-    memcpy(fill, start, n*sizeof *fill);
-    for (size_t f = 0; f < b->n_faces; ++f)
-    {
-        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
-        for (ng_index k = 0; k < m; ++k)
-        {
-            size_t v = (size_t)b->face_points[s + k];
-            list[fill[v]++] = b->face_points[s + (k + 1)%m];
-            list[fill[v]++] = b->face_points[s + (k + m - 1)%m];
-        }
-    }
-    free(fill);
-    *start_out = start;
-    *list_out = list;
-    return NG_OK;
-}
-
 /*
  * The outline's outward direction at each open point: the sum, over the
  * sides (p, q) of the faces with both points open, of the unit
@@ -302,33 +255,41 @@ ng_status ng_body_open_equations(const ng_body_faces *b, const double *normals,
                                  const unsigned char *open, const double *dirs,
                                  double *eq)
 {
-    size_t *start;
-    ng_index *list;
-    ng_status st = neighbour_lists(b, &start, &list);
-    if (st != NG_OK)
+    ng_status st = check_body(b);
+    if (st != NG_OK || (b->n_points && (!normals || !open || !dirs || !eq)))
     {
-        return st;
+        return st != NG_OK ? st : NG_ERR_INVALID;
     }
-    for (size_t v = 0; v < b->n_points; ++v)
+    for (size_t f = 0; f < b->n_faces; ++f)
     {
-        if (!open[v])
+        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+        for (ng_index k = 0; k < m; ++k)
         {
-            continue;
-        }
-        for (size_t i = start[v]; i < start[v + 1]; ++i)
-        {
-            size_t w = (size_t)list[i];
-            double d[3];
-            ng_sub(b->points + 3*w, b->points + 3*v, d);
-            if (ng_normalise(d) > 0 && anchors_along(open, dirs, w, d))
+            size_t v = (size_t)b->face_points[s + k];
+            if (!open[v])
             {
-                add_arc_condition(b->points + 3*v, b->points + 3*w,
-                                  normals + 3*v, normals + 3*w, eq + 5*v);
+                continue;
+            }
+            for (ng_index o = 1; o < m; ++o)
+            {
+                /* across the face (a quad's diagonal) only a point inside
+                 * the patch anchors: an outline point's normal is balanced
+                 * along the outline only, and a diagonal is not along it */
+                size_t w = (size_t)b->face_points[s + (k + o)%m];
+                if (open[w] && o != 1 && o != m - 1)
+                {
+                    continue;
+                }
+                double d[3];
+                ng_sub(b->points + 3*w, b->points + 3*v, d);
+                if (ng_normalise(d) > 0 && anchors_along(open, dirs, w, d))
+                {
+                    add_arc_condition(b->points + 3*v, b->points + 3*w,
+                                      normals + 3*v, normals + 3*w, eq + 5*v);
+                }
             }
         }
     }
-    free(start);
-    free(list);
     return NG_OK;
 }
 

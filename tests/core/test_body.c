@@ -219,9 +219,9 @@ static void centre_errors(body_shape a, const char *what, double rel[3], double 
  * 5.2 contactor's blockMesh arcs, graded meshes; three seeds): on arcs and
  * cylinders Max's sums are exact there, at the open outline once
  * corrected, and so is the centre, at every face angle from 5 to 30
- * degrees (the open correction's three Jacobi sweeps leave 1e-9 of the
- * sagitta at 30).  On spheres the outline's corrected normals are not
- * exact and the centres there err by a few 1e-3 of the sagitta.
+ * degrees.  On spheres the outline's correction converges more slowly
+ * (its Jacobi sweeps: exact after 30, 8e-5 of the sagitta at 15 degrees
+ * after the ten it takes) and the columns' centres err by up to 4e-4.
  */
 static void test_centres_exact_where_normals_are(void **state)
 {
@@ -234,9 +234,10 @@ static void test_centres_exact_where_normals_are(void **state)
             centre_error e = grid_centre_error(&a, 1);
             REPORT("regular %s, %2.0f-degree faces: centre error %.2e of the sagitta %.2e R",
                    kind_name(k), deg, e.error/e.flat, e.flat/a.radius);
-            /* on the sphere the outline's corrected normals are not exact:
-             * 2.1e-5 deg^2 of the sagitta (fourth order), 4.5e-3 at 15 */
-            assert_true(e.error < (k == SPHERE ? 3e-5*deg*deg : 1e-10)*e.flat);
+            /* on the sphere the outline's correction, ten Jacobi sweeps,
+             * leaves 2.7e-7 to 3.9e-7 deg^2 of the sagitta (fourth order),
+             * 8e-5 at 15 degrees */
+            assert_true(e.error < (k == SPHERE ? 1e-6*deg*deg : 1e-10)*e.flat);
         }
         for (unsigned long long seed = 1; seed <= 3; ++seed)
         {
@@ -245,12 +246,12 @@ static void test_centres_exact_where_normals_are(void **state)
             centre_errors(a, "irregular columns", rel, &order);
             if (k == SPHERE)
             {
-                assert_true(rel[1] < 0.03 && rel[2] < 0.02);
+                assert_true(rel[1] < 1e-3 && rel[2] < 1e-3);
             }
             else
             {
-                assert_true(rel[0] < 1e-8);
-                assert_true(rel[1] < 1e-12 && rel[2] < 1e-12);
+                assert_true(rel[0] < 1e-10);
+                assert_true(rel[1] < 1e-10 && rel[2] < 1e-10);
             }
         }
     }
@@ -275,11 +276,11 @@ static void test_open_boundary_matters(void **state)
  * Every point moved on its own (skewed, non-planar quads; three seeds).
  * With exact normals the centres are exact (checked here); with the body's
  * own normals they are not: Max's sums are exact on spheres whatever the
- * points (the centres err by under 1% of the sagitta, at the outline), but
- * on a cylinder meshed so they err by about a degree at 15-degree faces,
- * and the centres by 5-10% of the sagitta, hardly converging.  Measured as
- * the limit it is; better normals for skewed body meshes are still to
- * come.
+ * points (the centres err by under 3e-4 of the sagitta, at the outline),
+ * but on a cylinder meshed so they err by about a degree at 15-degree
+ * faces, and the centres by 5-10% of the sagitta, hardly converging.
+ * Measured as the limit it is; better normals for skewed body meshes are
+ * still to come.
  */
 static void test_skewed_centres(void **state)
 {
@@ -289,7 +290,7 @@ static void test_skewed_centres(void **state)
         double rel[3], order;
         body_shape sphere = {SPHERE, 3.01, 0, 0.3, 1, seed, 0, 0};
         centre_errors(sphere, "skewed", rel, &order);
-        assert_true(rel[1] < 0.03 && rel[2] < 0.01);
+        assert_true(rel[1] < 1e-3 && rel[2] < 1e-3);
         body_shape cylinder = {CYLINDER, 3.01, 0, 0.3, 1, seed, 0, 0};
         centre_errors(cylinder, "skewed", rel, &order);
         assert_true(rel[1] < 0.3 && rel[2] < 0.3);

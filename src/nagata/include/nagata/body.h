@@ -49,8 +49,9 @@ typedef struct ng_body_faces
 } ng_body_faces;
 
 /* Number of sweeps of the open-boundary correction (Jacobi: each reads the
- * normals of the sweep before). */
-#define NG_BODY_OPEN_SWEEPS 3
+ * normals of the sweep before; its error falls linearly, to 8e-5 of the
+ * sagitta after ten on a sphere patch's outline at 15-degree faces). */
+#define NG_BODY_OPEN_SWEEPS 10
 
 /* Sum, into sums (3 per point, zeroed first), each face's normal with
  * Max's weight at the point, sin(angle)/(|e1| |e2|) (exact on spheres and
@@ -78,8 +79,10 @@ ng_status ng_body_outline_directions(const ng_body_faces *body, const double *no
  * body).  On a smooth surface each edge v->w is a circular arc to first
  * order, so (n_v + n_w).d = 0 with d the unit edge direction.  The open
  * point's normal n0 is tilted, n = n0 + x0 t1 + x1 t2 (t1, t2 a tangent
- * basis of n0), to satisfy this in least squares over its face edges, each
- * edge counting once per face and only where w's own normal is balanced
+ * basis of n0), to satisfy this in least squares over the other corners w
+ * of its faces (a quad's diagonal too: on a regular patch it pins the tilt
+ * along the outline, which the outline's own chain of edges leaves free),
+ * each once per face and only where w's own normal is balanced
  * along d: w inside the patch, or on the outline with d within 37 degrees
  * of it (dirs, from ng_body_outline_directions, summed): adds m00 m01 m11
  * r0 r1 of the normal equations into equations (5 per point; zero them
