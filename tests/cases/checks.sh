@@ -500,6 +500,10 @@ check_half_tube_convergence()
 # outer iterations in its first step when it bulged off the cone) and
 # arc's and flat's forces are within 1% of nagata's at every step
 # (measured 2e-5: on this cone every model keeps its edges straight).
+# nagataSurface on the same file: the smoothed surface within 1e-6 of the
+# cone's length of the flat one (measured 1e-8: it is flat), and its error
+# estimate, the straight rim's, within 0.7-1.2 of the rim's 6-degree
+# sagitta R (1 - cos 3 deg) (measured 0.89), with the warning that names it.
 check_cone_press()
 {
     force_magnitude() { awk '!/^#/ { print sqrt($5^2 + $6^2 + $7^2) }' "$1/postProcessing/contact/0/top.dat"; }
@@ -513,6 +517,19 @@ check_cone_press()
     # (x, y, z) -> 6 mm (-y, z, 0.5 - x): a rotation, the tip (x = 0.5) at the origin
     awk '/vertex/ { printf "   vertex %.10g %.10g %.10g\n", -0.006*$3, 0.006*$4, 0.006*(0.5 - $2); next } { print }' \
         "$tutorials/mesh/foamyHexMesh/simpleShapes/constant/triSurface/cone.stl" > constant/triSurface/cone.stl
+    local report
+    report=$(cd constant/triSurface && nagataSurface cone.stl -overlap 1e-6 2>&1) \
+        || { echo "$report" | tail -n 20; return 1; }
+    echo "$report" | grep -q "Most of it is at edges every model keeps straight" \
+        || { echo "FAIL: nagataSurface on cone.stl does not name the straight edges"; echo "$report" | tail -n 8; return 1; }
+    echo "$report" | awk '
+        /distance: max/ { sub(/.*distance: max /, ""); d = $1 + 0 }
+        /error estimate / && !/overlap/ { e = $3 + 0 }
+        END {
+            s = 0.003*(1 - cos(3*3.141592653589793/180))
+            printf "nagataSurface: flat to nagata %.3g m, error estimate %.4g m against the rim sagitta %.4g m (%.2f); ", d, e, s, e/s
+            exit !(d < 6e-9 && e > 0.7*s && e < 1.2*s)
+        }' || { echo; echo "FAIL: nagataSurface on cone.stl"; return 1; }
     blockMesh > log.blockMesh 2>&1 || return 1
     local m
     for m in nagata arc flat
