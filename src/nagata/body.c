@@ -240,6 +240,10 @@ ng_status ng_body_outline_directions(const ng_body_faces *b, const double *norma
  * directions, which are the same on every processor. */
 #define NG_BALANCED_SIN 0.6
 
+/* An outline point whose two outline sides turn by under 50 degrees is on a
+ * straight stretch: |the sum of their outward units| > 2 NG_BODY_STRAIGHT. */
+#define NG_BODY_STRAIGHT 0.9
+
 static int anchors_along(const unsigned char *open, const double *dirs, size_t w,
                          const double u[3])
 {
@@ -285,7 +289,8 @@ ng_status ng_body_open_equations(const ng_body_faces *b, const double *normals,
                 if (ng_normalise(d) > 0 && anchors_along(open, dirs, w, d))
                 {
                     add_arc_condition(b->points + 3*v, b->points + 3*w,
-                                      normals + 3*v, normals + 3*w, eq + 5*v);
+                                      normals + 3*v, normals + 3*w, eq + NG_BODY_OPEN_TERMS*v);
+                    eq[NG_BODY_OPEN_TERMS*v + 5] += !open[w];
                 }
             }
         }
@@ -294,7 +299,7 @@ ng_status ng_body_open_equations(const ng_body_faces *b, const double *normals,
 }
 
 void ng_body_open_tilt(size_t n_points, const double *equations,
-                       const unsigned char *open, double *normals)
+                       const unsigned char *open, const double *dirs, double *normals)
 {
     for (size_t v = 0; v < n_points; ++v)
     {
@@ -302,22 +307,47 @@ void ng_body_open_tilt(size_t n_points, const double *equations,
         {
             continue;
         }
-        const double *e = equations + 5*v;
-        /* a tiny ridge keeps a one-direction system (a strip one face wide)
-         * from being singular: the unseen direction is left untilted */
-        double eps = 1e-9*(e[0] + e[2]) + 1e-300;
-        double m00 = e[0] + eps, m11 = e[2] + eps, det = m00*m11 - e[1]*e[1];
-        if (!(det > 0))
+        const double *e = equations + NG_BODY_OPEN_TERMS*v;
+        double *n = normals + 3*v, t1[3], t2[3], x0, x1;
+        ng_tangent_basis(n, t1, t2);
+        double u0 = ng_dot(dirs + 3*v, t1), u1 = ng_dot(dirs + 3*v, t2);
+        double len = sqrt(u0*u0 + u1*u1);
+        if (!(e[5] > 0) && len > 2*NG_BODY_STRAIGHT)
         {
-            continue;
+            /* no anchor inside the patch (a strip one face wide) on a
+             * straight stretch of outline: the summed normal is balanced
+             * along the outline and one-sided only along its outward
+             * direction u, so the tilt is along u; the outline's chain of
+             * edges, which alone would set the tilt along it, is left out
+             * (on a profile that is no circle it drifts with the sweeps) */
+            u0 /= len;
+            u1 /= len;
+            double muu = u0*u0*e[0] + 2*u0*u1*e[1] + u1*u1*e[2];
+            if (!(muu > 1e-12*(e[0] + e[2]) + 1e-300))
+            {
+                continue;
+            }
+            double alpha = (u0*e[3] + u1*e[4])/muu;
+            x0 = alpha*u0;
+            x1 = alpha*u1;
         }
-        double x0 = (m11*e[3] - e[1]*e[4])/det, x1 = (m00*e[4] - e[1]*e[3])/det;
+        else
+        {
+            /* a tiny ridge keeps a one-direction system from being
+             * singular: the unseen direction is left untilted */
+            double eps = 1e-9*(e[0] + e[2]) + 1e-300;
+            double m00 = e[0] + eps, m11 = e[2] + eps, det = m00*m11 - e[1]*e[1];
+            if (!(det > 0))
+            {
+                continue;
+            }
+            x0 = (m11*e[3] - e[1]*e[4])/det;
+            x1 = (m00*e[4] - e[1]*e[3])/det;
+        }
         if (!(x0*x0 + x1*x1 < 0.5))
         {
             continue;
         }
-        double *n = normals + 3*v, t1[3], t2[3];
-        ng_tangent_basis(n, t1, t2);
         for (int c = 0; c < 3; ++c)
         {
             n[c] += x0*t1[c] + x1*t2[c];
@@ -393,7 +423,7 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
     }
     size_t n = b->n_points;
     double *own = normals ? normals : malloc(3*(n ? n : 1)*sizeof *own);
-    double *eq = malloc(5*(n ? n : 1)*sizeof *eq);
+    double *eq = malloc(NG_BODY_OPEN_TERMS*(n ? n : 1)*sizeof *eq);
     double *dirs = malloc(3*(n ? n : 1)*sizeof *dirs);
     unsigned char *open = malloc(n ? n : 1);
     if (!own || !eq || !dirs || !open)
@@ -421,11 +451,11 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
     }
     for (int sweep = 0; st == NG_OK && sweep < NG_BODY_OPEN_SWEEPS; ++sweep)
     {
-        memset(eq, 0, 5*n*sizeof *eq);
+        memset(eq, 0, NG_BODY_OPEN_TERMS*n*sizeof *eq);
         st = ng_body_open_equations(b, own, open, dirs, eq);
         if (st == NG_OK)
         {
-            ng_body_open_tilt(n, eq, open, own);
+            ng_body_open_tilt(n, eq, open, dirs, own);
         }
     }
     if (st == NG_OK)

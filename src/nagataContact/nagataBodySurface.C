@@ -108,7 +108,8 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::pointNormals
     normals /= max(mag(normals), VSMALL);
 
     // The outline's directions and the open points' arc correction, its
-    // equations (m00 m01 m11 | r0 r1), each summed over processors
+    // equations (m00 m01 m11 | r0 r1 and the anchors inside the patch),
+    // each summed over processors
     vectorField outline(normals.size());
     check
     (
@@ -118,7 +119,7 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::pointNormals
         )
     );
     syncTools::syncPointList(mesh, meshPoints, outline, plusEqOp<vector>(), vector::zero);
-    List<scalar> equations(5*normals.size());
+    List<scalar> equations(NG_BODY_OPEN_TERMS*normals.size());
     vectorField m(normals.size()), r(normals.size());
     for (int sweep = 0; sweep < NG_BODY_OPEN_SWEEPS; ++sweep)
     {
@@ -133,24 +134,25 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::pointNormals
         );
         forAll(m, i)
         {
-            m[i] = vector(equations[5*i], equations[5*i + 1], equations[5*i + 2]);
-            r[i] = vector(equations[5*i + 3], equations[5*i + 4], 0);
+            const scalar* e = &equations[NG_BODY_OPEN_TERMS*i];
+            m[i] = vector(e[0], e[1], e[2]);
+            r[i] = vector(e[3], e[4], e[5]);
         }
         syncTools::syncPointList(mesh, meshPoints, m, plusEqOp<vector>(), vector::zero);
         syncTools::syncPointList(mesh, meshPoints, r, plusEqOp<vector>(), vector::zero);
         forAll(m, i)
         {
+            scalar* e = &equations[NG_BODY_OPEN_TERMS*i];
             for (direction c = 0; c < 3; ++c)
             {
-                equations[5*i + c] = m[i][c];
+                e[c] = m[i][c];
+                e[3 + c] = r[i][c];
             }
-            equations[5*i + 3] = r[i].x();
-            equations[5*i + 4] = r[i].y();
         }
         ng_body_open_tilt
         (
             size_t(normals.size()), equations.cdata(), open_.cdata(),
-            normals.data()->data()
+            outline.cdata()->cdata(), normals.data()->data()
         );
     }
     return tnormals;

@@ -324,6 +324,85 @@ static void test_skewed_centres(void **state)
     }
 }
 
+/* Normals of an open strip after `sweeps` sweeps of the staged open-point
+ * correction, as the condition runs it (ng_body_offsets takes
+ * NG_BODY_OPEN_SWEEPS). */
+static void strip_normals(const grid *g, int sweeps, double *normals)
+{
+    size_t n = g->faces.n_points;
+    unsigned char *open = malloc(n);
+    double *dirs = malloc(3*n*sizeof *dirs);
+    double *eq = malloc(NG_BODY_OPEN_TERMS*n*sizeof *eq);
+    assert_int_equal(ng_body_normal_sums(&g->faces, normals), NG_OK);
+    for (size_t v = 0; v < n; ++v)
+    {
+        double *x = normals + 3*v, l = norm3(x);
+        x[0] /= l;
+        x[1] /= l;
+        x[2] /= l;
+    }
+    assert_int_equal(ng_body_open_points(&g->faces, open), NG_OK);
+    assert_int_equal(ng_body_outline_directions(&g->faces, normals, open, dirs), NG_OK);
+    for (int k = 0; k < sweeps; ++k)
+    {
+        memset(eq, 0, NG_BODY_OPEN_TERMS*n*sizeof *eq);
+        assert_int_equal(ng_body_open_equations(&g->faces, normals, open, dirs, eq), NG_OK);
+        ng_body_open_tilt(n, eq, open, dirs, normals);
+    }
+    free(open);
+    free(dirs);
+    free(eq);
+}
+
+/* An elliptic profile x = (2 cos t, sin t) extruded one face along z (a 2D
+ * body's patch: every point open), irregular along the profile. */
+static void place_ellipse_strip(double u, double v, const void *shape, double x[3])
+{
+    (void)shape;
+    unsigned long long state = 77 + (unsigned long long)(1e6*u)*7919;
+    double t = 1.2*(u + (u > 0 && u < 1 ? ng_shape_random(&state, -0.3, 0.3)/12 : 0)) - 2.2;
+    x[0] = 2*cos(t);
+    x[1] = sin(t);
+    x[2] = 0.2*v;
+}
+
+/* On a strip one face wide no point but the strip's ends has an anchor
+ * inside the patch, and the chain of outline edges along the profile
+ * would set every point's tilt along it, which on a profile that is no
+ * circle drifts from sweep to sweep.  The points along the profile are
+ * tilted across it only (not at all: nothing anchors across a strip), so
+ * the normals are the same after 3 sweeps as after 30, and along the
+ * profile they are Max's, balanced there. */
+static void test_strip_normals_settle(void **state)
+{
+    (void)state;
+    grid g = make_grid(12, 1, place_ellipse_strip, NULL);
+    size_t n = g.faces.n_points;
+    double *a = malloc(3*n*sizeof *a), *b = malloc(3*n*sizeof *b), *max = malloc(3*n*sizeof *max);
+    strip_normals(&g, 3, a);
+    strip_normals(&g, 30, b);
+    strip_normals(&g, 0, max);
+    double drift = 0, moved = 0;
+    for (size_t v = 0; v < n; ++v)
+    {
+        size_t i = v%13;
+        drift = fmax(drift, dist3(a + 3*v, b + 3*v));
+        if (i > 0 && i < 12)
+        {
+            moved = fmax(moved, dist3(a + 3*v, max + 3*v));
+        }
+    }
+    REPORT("elliptic strip, 12 irregular faces: normals after 3 and 30 sweeps %.1e apart; "
+           "along the profile %.1e from Max's", drift, moved);
+    assert_true(drift < 1e-14);
+    assert_true(moved < 1e-14);
+    free(a);
+    free(b);
+    free(max);
+    free_grid(&g);
+}
+
+
 /* Triangles: a closed sphere (no open edge) of icosahedral triangles, the
  * normals the body's own: every centre on the sphere. */
 static void test_sphere_triangles_exact(void **state)
@@ -413,6 +492,7 @@ int run_body_tests(void)
         cmocka_unit_test(test_centres_exact_where_normals_are),
         cmocka_unit_test(test_open_boundary_matters),
         cmocka_unit_test(test_skewed_centres),
+        cmocka_unit_test(test_strip_normals_settle),
         cmocka_unit_test(test_sphere_triangles_exact),
         cmocka_unit_test(test_crease_keeps_faces_flat),
         cmocka_unit_test(test_empty_and_invalid),

@@ -48,6 +48,10 @@ typedef struct ng_body_faces
                                     face_points[face_start[f] .. face_start[f+1]) */
 } ng_body_faces;
 
+/* Numbers per point of the open-boundary equations: m00 m01 m11 r0 r1 of
+ * the normal equations and the number of anchors inside the patch. */
+#define NG_BODY_OPEN_TERMS 6
+
 /* Number of sweeps of the open-boundary correction (Jacobi: each reads the
  * normals of the sweep before; its error falls linearly, to 8e-5 of the
  * sagitta after ten on a sphere patch's outline at 15-degree faces). */
@@ -85,10 +89,10 @@ ng_status ng_body_outline_directions(const ng_body_faces *body, const double *no
  * each once per face and only where w's own normal is balanced
  * along d: w inside the patch, or on the outline with d within 37 degrees
  * of it (dirs, from ng_body_outline_directions, summed): adds m00 m01 m11
- * r0 r1 of the normal equations into equations (5 per point; zero them
- * before the first face).  normals: unit, 3 per point.  Every input is the
- * same on every processor, so the equations summed over processors are the
- * serial ones.
+ * r0 r1 of the normal equations and the number of anchors inside the patch
+ * into equations (NG_BODY_OPEN_TERMS per point; zero them before the first
+ * face).  normals: unit, 3 per point.  Every input is the same on every
+ * processor, so the equations summed over processors are the serial ones.
  */
 ng_status ng_body_open_equations(const ng_body_faces *body,
                                  const double *normals,
@@ -96,9 +100,13 @@ ng_status ng_body_open_equations(const ng_body_faces *body,
                                  double *equations);
 
 /* Solve the summed equations and tilt the open points' normals (a tilt
- * beyond about 35 degrees is no tilt: the normal is kept). */
+ * beyond about 35 degrees is no tilt: the normal is kept).  A point with no
+ * anchor inside the patch (a strip one face wide) on a straight stretch of
+ * the outline (dirs) is tilted along the outline's outward direction only:
+ * its summed normal is balanced along the outline, and the chain of
+ * outline edges alone would let it drift with the sweeps. */
 void ng_body_open_tilt(size_t n_points, const double *equations,
-                       const unsigned char *open, double *normals);
+                       const unsigned char *open, const double *dirs, double *normals);
 
 /*
  * Offset of each face's true (smoothed) centre from the mean c of its
