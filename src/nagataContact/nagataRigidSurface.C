@@ -256,6 +256,28 @@ static Foam::triSurface withoutDegenerate
 }
 
 
+// The surface read, its degenerate triangles dropped: a fatal error naming
+// the file when none is left (a file of zero facets, or of slivers only)
+static Foam::triSurface withTriangles
+(
+    const Foam::triSurface& tri,
+    const Foam::fileName& file,
+    const Foam::dictionary& dict
+)
+{
+    using namespace Foam;
+    triSurface kept(withoutDegenerate(withMergedPoints(tri, file), file));
+    if (kept.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "keyword surface: the surface file " << file
+            << " holds no triangles" << (tri.empty() ? "" : " of non-zero area")
+            << nl << exit(FatalIOError);
+    }
+    return kept;
+}
+
+
 Foam::triSurface Foam::nagataRigidSurface::readFile
 (
     const fileName& file,
@@ -271,24 +293,12 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
     }
     if (nagataStlReader::isStl(file))
     {
-        return withoutDegenerate
-        (
-            withMergedPoints(nagataStlReader::read(file, dict), file), file
-        );
+        return withTriangles(nagataStlReader::read(file, dict), file, dict);
     }
     if (nagataVtpReader::isVtp(file))
     {
         const nagataVtpReader::surface vtp(nagataVtpReader::read(file, dict));
-        if (vtp.triangles.empty())
-        {
-            FatalIOErrorInFunction(dict)
-                << "keyword surface: the surface file " << file
-                << " holds no triangles" << nl << exit(FatalIOError);
-        }
-        return withoutDegenerate
-        (
-            withMergedPoints(triSurface(vtp.triangles, vtp.points), file), file
-        );
+        return withTriangles(triSurface(vtp.triangles, vtp.points), file, dict);
     }
     // What OpenFOAM v1912's triSurface reads (checked on Debian's build;
     // its own message for others lists no extension at all)
@@ -325,13 +335,7 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
             << "surface file " << file << " could not be read: " << message.c_str()
             << nl << exit(FatalIOError);
     }
-    if (tri.empty())
-    {
-        FatalIOErrorInFunction(dict)
-            << "keyword surface: the surface file " << file
-            << " holds no triangles" << nl << exit(FatalIOError);
-    }
-    return withoutDegenerate(withMergedPoints(tri, file), file);
+    return withTriangles(tri, file, dict);
 }
 
 

@@ -689,6 +689,9 @@ check_bad_surface()
     surfaceConvert good.stl good.stlb > log.surfaceConvert 2>&1 || return 1
     # the files: line 4 is the first vertex, lines 2-8 the first facet
     : > empty.stl
+    printf 'solid none\nendsolid none\n' > zeroFacets.stl
+    { head -c 80 good.stlb; printf '\000\000\000\000'; } > zeroFacetsBinary.stl
+    printf 'solid line\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 2 0 0\n  endloop\n endfacet\nendsolid line\n' > slivers.stl
     head -c 300 good.stlb > truncated.stl
     head -c 50 good.stlb > short.stl
     { cat good.stl; head -c 200 good.stlb; } > binaryInAscii.stl
@@ -720,6 +723,9 @@ check_bad_surface()
         echo "$file: $(grep -A1 -m1 'FATAL' log.$file | tail -n 1 | cut -c1-160)"
     }
     expect empty.stl "is empty"
+    expect zeroFacets.stl "holds no triangles"
+    expect zeroFacetsBinary.stl "holds no triangles"
+    expect slivers.stl "holds no triangles of non-zero area"
     expect truncated.stl "truncated binary STL" "announces 26 triangles" "300 bytes"
     expect short.stl "shorter than the 84-byte header"
     expect binaryInAscii.stl "holds binary data"
