@@ -240,8 +240,9 @@ ng_status ng_body_outline_directions(const ng_body_faces *b, const double *norma
  * directions, which are the same on every processor. */
 #define NG_BALANCED_SIN 0.6
 
-/* An outline point whose two outline sides turn by under 50 degrees is on a
- * straight stretch: |the sum of their outward units| > 2 NG_BODY_STRAIGHT. */
+/* An outline point whose two outline sides turn by under 2 acos(0.9) = 52
+ * degrees is on a straight stretch: |the sum of their outward units| >
+ * 2 NG_BODY_STRAIGHT. */
 #define NG_BODY_STRAIGHT 0.9
 
 static int anchors_along(const unsigned char *open, const double *dirs, size_t w,

@@ -46,14 +46,22 @@ Foam::nagataBodySurface::nagataBodySurface(const fvPatch& patch)
         edgeFaces[meshEdges[edgei]] = pp.edgeFaces()[edgei].size();
     }
     syncTools::syncEdgeList(mesh, edgeFaces, plusEqOp<label>(), label(0));
-    open_.setSize(pp.nPoints(), 0);
+    labelList open(pp.nPoints(), 0);
     forAll(meshEdges, edgei)
     {
         if (edgeFaces[meshEdges[edgei]] == 1)
         {
             const edge& e = pp.edges()[edgei];
-            open_[e.first()] = open_[e.second()] = 1;
+            open[e.first()] = open[e.second()] = 1;
         }
+    }
+    // and a point is open when any processor holds an open edge at it (a
+    // processor may hold only its faces between two open edges)
+    syncTools::syncPointList(mesh, pp.meshPoints(), open, maxEqOp<label>(), label(0));
+    open_.setSize(open.size());
+    forAll(open, pointi)
+    {
+        open_[pointi] = open[pointi];
     }
 }
 

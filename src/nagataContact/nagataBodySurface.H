@@ -7,7 +7,9 @@ Class
 Description
     Where the body's boundary really is: the offsets from a patch's deformed
     face centres to the body's smoothed surface above them (the nagata
-    core's body.h: exact on spheres, cylinders and arcs), so that the gap is
+    core's body.h: exact on spheres, cylinders and arcs where the point
+    normals are; they are on regular and graded meshes, while skewed meshes
+    of other shapes leave a few per cent of the sagitta), so that the gap is
     measured there, not at face centres inside it by the chord's sagitta.
 
 Note

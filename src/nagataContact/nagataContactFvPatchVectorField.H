@@ -89,8 +89,9 @@ Note
 
     Evaluation points (evaluateAt): surface, the deformed face centres moved
     onto the body's smoothed boundary above them (nagataBodySurface, exact
-    on spheres, cylinders and arcs; on a curved body a face centre lies
-    inside it by the chord's sagitta), the offsets taken once per time
+    on spheres, cylinders and arcs meshed regularly or graded; on a curved
+    body a face centre lies inside it by the chord's sagitta), the offsets
+    taken once per time
     step; faces, the deformed face centres; points, the deformed patch
     points, their gaps and normals taken to the faces by inverse distance
     (the paper).

@@ -498,10 +498,11 @@ check_half_tube_convergence()
 # pressed 2 mm into a 3D block in 4 steps with each surfaceModel.  Every
 # step converges (no step uses all of nCorrectors; arc took more than 19000
 # outer iterations in its first step when it bulged off the cone) and
-# arc's and flat's forces are within 1% of nagata's at every step
-# (measured 2e-5: on this cone every model keeps its edges straight).
+# arc's and flat's forces are within 2e-4 of nagata's at every step
+# (measured 1.5e-5: on this cone every model keeps its edges straight; the
+# issue asked for 1%).
 # nagataSurface on the same file: the smoothed surface within 1e-6 of the
-# cone's length of the flat one (measured 1e-8: it is flat), and its error
+# cone's length of the flat one (measured 6e-8: it is flat), and its error
 # estimate, the straight rim's, within 0.7-1.2 of the rim's 6-degree
 # sagitta R (1 - cos 3 deg) (measured 0.89), with the warning that names it.
 check_cone_press()
@@ -547,7 +548,7 @@ check_cone_press()
         { n++; f = $1; for (i = 2; i <= 3; i++) { d = ($i - f)/f; if (d < 0) d = -d; if (d > worst) worst = d } }
         END {
             printf "cone.stl pressed 2 mm in %d steps, each model converged; |Fn| at the end %.6g N (nagata), arc and flat within %.1e of nagata at every step\n", n, f, worst
-            exit !(n == 4 && f > 0 && worst < 0.01)
+            exit !(n == 4 && f > 0 && worst < 2e-4)
         }'
 }
 

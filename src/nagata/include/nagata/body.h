@@ -86,9 +86,10 @@ ng_status ng_body_outline_directions(const ng_body_faces *body, const double *no
  * basis of n0), to satisfy this in least squares over the other corners w
  * of its faces (a quad's diagonal too: on a regular patch it pins the tilt
  * along the outline, which the outline's own chain of edges leaves free),
- * each once per face and only where w's own normal is balanced
- * along d: w inside the patch, or on the outline with d within 37 degrees
- * of it (dirs, from ng_body_outline_directions, summed): adds m00 m01 m11
+ * each once per face and only where w's own normal is balanced along d: w
+ * inside the patch, or on the outline with d within 37 degrees of it (dirs,
+ * from ng_body_outline_directions, summed; an open point whose outline
+ * directions cancel, |dirs| < 1e-6, counts as balanced).  Adds m00 m01 m11
  * r0 r1 of the normal equations and the number of anchors inside the patch
  * into equations (NG_BODY_OPEN_TERMS per point; zero them before the first
  * face).  normals: unit, 3 per point.  Every input is the same on every
