@@ -9,8 +9,7 @@ Description
     (same keywords, as options) and reports what it found: triangles, edges,
     open boundary edges, creases, guarded edges, the largest and mean
     distance from the smoothed surface to the flat one (closest points), and
-    an estimate of
-    the smoothed surface's own error.  Writes the smoothed surface refined
+    an estimate of the smoothed surface's own error.  Writes the smoothed surface refined
     n x n per triangle as <output>.vtk and <output>.stl, so it can be looked
     at before running.
 
@@ -34,9 +33,10 @@ Note
     arc) and by other vertex normals (jet <-> max), where the two differ at
     least one is that far off the true surface; and the sagitta the normals
     imply across the edges every model keeps straight (creases, guarded
-    edges: a cone's rim), which no comparison of models sees.  With -overlap it warns when
-    the estimate is more than a tenth of the overlap (the contact force then
-    depends on the tool mesh), saying which of the two disagrees most.
+    edges: a cone's rim), which no comparison of models sees.  With -overlap
+    it warns when the estimate is more than a tenth of the overlap (the
+    contact force then depends on the tool mesh), saying which of the three
+    parts is the largest.
 
 \*---------------------------------------------------------------------------*/
 

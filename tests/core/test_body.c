@@ -149,6 +149,36 @@ typedef struct centre_error
     double flat;    /* largest |gap| of the corner means: the sagitta */
 } centre_error;
 
+/* The body's point normals after `sweeps` sweeps of the staged open-point
+ * correction, as the condition runs it (ng_body_offsets takes
+ * NG_BODY_OPEN_SWEEPS; 0: Max's one-sided sums). */
+static void staged_normals(const grid *g, int sweeps, double *normals)
+{
+    size_t n = g->faces.n_points;
+    unsigned char *open = malloc(n);
+    double *dirs = malloc(3*n*sizeof *dirs);
+    double *eq = malloc(NG_BODY_OPEN_TERMS*n*sizeof *eq);
+    assert_int_equal(ng_body_normal_sums(&g->faces, normals), NG_OK);
+    for (size_t v = 0; v < n; ++v)
+    {
+        double *x = normals + 3*v, l = norm3(x);
+        x[0] /= l;
+        x[1] /= l;
+        x[2] /= l;
+    }
+    assert_int_equal(ng_body_open_points(&g->faces, open), NG_OK);
+    assert_int_equal(ng_body_outline_directions(&g->faces, normals, open, dirs), NG_OK);
+    for (int k = 0; k < sweeps; ++k)
+    {
+        memset(eq, 0, NG_BODY_OPEN_TERMS*n*sizeof *eq);
+        assert_int_equal(ng_body_open_equations(&g->faces, normals, open, dirs, eq), NG_OK);
+        ng_body_open_tilt(n, eq, open, dirs, normals);
+    }
+    free(open);
+    free(dirs);
+    free(eq);
+}
+
 /* Smoothed centres of a grid with the body's own normals (all stages,
  * open_fix) or the one-sided sums (the open correction skipped). */
 static centre_error grid_centre_error(const body_shape *a, int open_fix)
@@ -162,15 +192,7 @@ static centre_error grid_centre_error(const body_shape *a, int open_fix)
     }
     else
     {
-        assert_int_equal(ng_body_normal_sums(&g.faces, normals), NG_OK);
-        for (size_t v = 0; v < g.faces.n_points; ++v)
-        {
-            double *n = normals + 3*v;
-            double l = norm3(n);
-            n[0] /= l;
-            n[1] /= l;
-            n[2] /= l;
-        }
+        staged_normals(&g, 0, normals);
         assert_int_equal(ng_body_surface_offsets(&g.faces, normals, 60, offsets), NG_OK);
     }
     centre_error e = {0, 0};
@@ -324,36 +346,6 @@ static void test_skewed_centres(void **state)
     }
 }
 
-/* Normals of an open strip after `sweeps` sweeps of the staged open-point
- * correction, as the condition runs it (ng_body_offsets takes
- * NG_BODY_OPEN_SWEEPS). */
-static void strip_normals(const grid *g, int sweeps, double *normals)
-{
-    size_t n = g->faces.n_points;
-    unsigned char *open = malloc(n);
-    double *dirs = malloc(3*n*sizeof *dirs);
-    double *eq = malloc(NG_BODY_OPEN_TERMS*n*sizeof *eq);
-    assert_int_equal(ng_body_normal_sums(&g->faces, normals), NG_OK);
-    for (size_t v = 0; v < n; ++v)
-    {
-        double *x = normals + 3*v, l = norm3(x);
-        x[0] /= l;
-        x[1] /= l;
-        x[2] /= l;
-    }
-    assert_int_equal(ng_body_open_points(&g->faces, open), NG_OK);
-    assert_int_equal(ng_body_outline_directions(&g->faces, normals, open, dirs), NG_OK);
-    for (int k = 0; k < sweeps; ++k)
-    {
-        memset(eq, 0, NG_BODY_OPEN_TERMS*n*sizeof *eq);
-        assert_int_equal(ng_body_open_equations(&g->faces, normals, open, dirs, eq), NG_OK);
-        ng_body_open_tilt(n, eq, open, dirs, normals);
-    }
-    free(open);
-    free(dirs);
-    free(eq);
-}
-
 /* An elliptic profile x = (2 cos t, sin t) extruded one face along z (a 2D
  * body's patch: every point open), irregular along the profile. */
 static void place_ellipse_strip(double u, double v, const void *shape, double x[3])
@@ -379,9 +371,9 @@ static void test_strip_normals_settle(void **state)
     grid g = make_grid(12, 1, place_ellipse_strip, NULL);
     size_t n = g.faces.n_points;
     double *a = malloc(3*n*sizeof *a), *b = malloc(3*n*sizeof *b), *max = malloc(3*n*sizeof *max);
-    strip_normals(&g, 3, a);
-    strip_normals(&g, 30, b);
-    strip_normals(&g, 0, max);
+    staged_normals(&g, 3, a);
+    staged_normals(&g, 30, b);
+    staged_normals(&g, 0, max);
     double drift = 0, moved = 0;
     for (size_t v = 0; v < n; ++v)
     {
