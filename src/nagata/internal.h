@@ -112,6 +112,10 @@ struct ng_surface
                                  the edge's lower and higher point index */
     double *net;              /* arc model, 30 per triangle: the cubic net
                                  (ng_arc_net order) */
+    double extrusion[3];      /* arc model: the unit direction the surface is
+                                 extruded along (patch.c), or 0 */
+    double extrusion_tol;     /* the profile distance that is one point */
+    size_t n_extruded;        /* its strip triangles (swept-arc nets), or 0 */
     double *flat_normal;      /* build only (freed once the hierarchy holds
                                  what it needs): 3 per triangle, unit, flip
                                  applied (ng_flat_normal computes one) */
@@ -218,6 +222,10 @@ static inline void ng_tangent_basis(const double n[3], double t1[3], double t2[3
  * it has neighbours on both sides, each within acos(NG_BALANCED_COS) = 37
  * degrees of +-u (its summed normal is then symmetric along u). */
 #define NG_BALANCED_COS 0.8
+/* |n.e| of the corner normals of an extruded surface's strips at most
+ * (patch.c): a profile tilted by more than 6 degrees out of the plane normal
+ * to e is no 2D tool's */
+#define NG_EXTRUSION_NORMAL 0.1
 
 static inline void ng_widen_cos_range(const double q[3], const double w[3],
                                       const double u[3], double *lo, double *hi)

@@ -445,6 +445,280 @@ static void arc_midpoint_normals(const ng_surface *s, size_t t, double net[30])
 }
 
 /*
+ * Extruded surfaces.  A 2D tool is a profile curve extruded along the empty
+ * direction e, usually written as one row of quads split in two triangles.
+ * Every such triangle has a rung, two corners at one profile point B (an
+ * edge along e), and a third corner at another profile point A; its exact
+ * surface is the profile's arc from A to B swept along e,
+ *     S(b) = C(u(b)) + w(b) e,
+ * u = 0 at A's corner and 1 at B's, w the corners' heights x.e, C the cubic
+ * of ng_arc_handles between A and B with the corner normals projected
+ * normal to e.  C(u(b)) is a cubic in b, and its net is the blossom of C at
+ * the corners' u: P_ijk = Q_(i u1 + j u2 + k u3) + ((i w1 + j w2 + k w3)/3) e,
+ * Q0..Q3 C's net.  It does not depend on which diagonal split the quad:
+ * both halves share the diagonal's curve, the rungs are straight, and the
+ * patches along e share the profile.  (A cubic Bezier triangle with arc
+ * edges and a least-squares centre departs from the swept arc inside the
+ * triangle by 7e-7 of R at 15-degree facets, and ripples the pressure of a
+ * plane-strain contact by up to 1%; the swept arc by the cubic's 1e-8.)
+ * The surface counts as extruded along e when every triangle either has a
+ * rung and corner normals within NG_EXTRUSION_NORMAL of normal to e, or lies
+ * in a plane normal to e (an end cap, which keeps the usual net), and two or
+ * more have rungs (one triangle has a rung along each of its sides); e is
+ * taken from the edges of the first, the middle and the last triangle.
+ */
+static int strip_rung(const ng_surface *s, size_t t, const double e[3], double tol,
+                      int *lone)
+{
+    double p[3][3], w[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        const double *x = s->points + 3*s->tris[3*t + k];
+        w[k] = ng_dot(x, e);
+        ng_axpy(x, -w[k], e, p[k]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+        int i = (k + 1)%3, j = (k + 2)%3;
+        double dij[3], dki[3];
+        ng_sub(p[j], p[i], dij);
+        ng_sub(p[i], p[k], dki);
+        if (ng_norm(dij) <= tol && ng_norm(dki) > 100*tol)
+        {
+            *lone = k;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static int is_cap(const ng_surface *s, size_t t, const double e[3], double tol)
+{
+    double w0 = ng_dot(s->points + 3*s->tris[3*t], e);
+    return fabs(ng_dot(s->points + 3*s->tris[3*t + 1], e) - w0) <= tol
+        && fabs(ng_dot(s->points + 3*s->tris[3*t + 2], e) - w0) <= tol;
+}
+
+static void detect_extrusion(ng_surface *s)
+{
+    s->n_extruded = 0;
+    memset(s->extrusion, 0, sizeof s->extrusion);
+    if (s->n_tris == 0)
+    {
+        return;
+    }
+    double lo[3], hi[3], diag[3];
+    memcpy(lo, s->points, sizeof lo);
+    memcpy(hi, s->points, sizeof hi);
+    for (size_t i = 1; i < s->n_points; ++i)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            lo[k] = fmin(lo[k], s->points[3*i + k]);
+            hi[k] = fmax(hi[k], s->points[3*i + k]);
+        }
+    }
+    ng_sub(hi, lo, diag);
+    double tol = s->config.extrusion_tol*ng_norm(diag);
+    if (!(tol > 0))
+    {
+        return;
+    }
+    size_t seeds[3] = {0, s->n_tris/2, s->n_tris - 1};
+    for (int seed = 0; seed < 3; ++seed)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            const ng_index *v = s->tris + 3*seeds[seed];
+            double e[3];
+            ng_sub(s->points + 3*v[(k + 1)%3], s->points + 3*v[k], e);
+            if (!(ng_normalise(e) > 0))
+            {
+                continue;
+            }
+            size_t strips = 0, t;
+            int lone;
+            for (t = 0; t < s->n_tris; ++t)
+            {
+                if (strip_rung(s, t, e, tol, &lone))
+                {
+                    const double *n = s->corner_normals + 9*t;
+                    if (fabs(ng_dot(n, e)) > NG_EXTRUSION_NORMAL
+                     || fabs(ng_dot(n + 3, e)) > NG_EXTRUSION_NORMAL
+                     || fabs(ng_dot(n + 6, e)) > NG_EXTRUSION_NORMAL)
+                    {
+                        break;
+                    }
+                    ++strips;
+                }
+                else if (!is_cap(s, t, e, tol))
+                {
+                    break;
+                }
+            }
+            if (t == s->n_tris && strips > 1)
+            {
+                memcpy(s->extrusion, e, sizeof e);
+                s->n_extruded = strips;
+                s->extrusion_tol = tol;
+                return;
+            }
+        }
+    }
+}
+
+/* The profile of strip triangle t of an extruded surface: the corners'
+ * profile points p, heights w and profile parameters u (0 at the lone
+ * corner A, 1 at the rung's B), B's profile point pb, and the unit profile
+ * normals at A and B (the corner normals normal to e); 0 when t is no strip
+ * triangle (an end cap) or a profile normal vanishes. */
+typedef struct strip_profile
+{
+    int lone;
+    double p[3][3], w[3], u[3], pb[3], na[3], nb[3];
+} strip_profile;
+
+static int profile_of(const ng_surface *s, size_t t, strip_profile *f)
+{
+    const double *e = s->extrusion;
+    if (s->n_extruded == 0 || !strip_rung(s, t, e, s->extrusion_tol, &f->lone))
+    {
+        return 0;
+    }
+    double n[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+        const double *x = s->points + 3*s->tris[3*t + k];
+        const double *nk = s->corner_normals + 9*t + 3*k;
+        f->w[k] = ng_dot(x, e);
+        ng_axpy(x, -f->w[k], e, f->p[k]);
+        ng_axpy(nk, -ng_dot(nk, e), e, n[k]);
+        f->u[k] = k == f->lone ? 0 : 1;
+    }
+    int i = (f->lone + 1)%3, j = (f->lone + 2)%3;
+    for (int c = 0; c < 3; ++c)
+    {
+        f->pb[c] = 0.5*(f->p[i][c] + f->p[j][c]);
+        f->nb[c] = n[i][c] + n[j][c];
+        f->na[c] = n[f->lone][c];
+    }
+    return ng_normalise(f->na) > 0 && ng_normalise(f->nb) > 0;
+}
+
+/* The cubic net Q0..Q3 of the profile's arc from A to B. */
+static ng_edge_guard profile_arc(const strip_profile *f, double q[4][3])
+{
+    double ha[3], hb[3];
+    const double *pa = f->p[f->lone];
+    ng_edge_guard g = ng_arc_handles(pa, f->pb, f->na, f->nb, ha, hb);
+    memcpy(q[0], pa, sizeof q[0]);
+    ng_axpy(pa, 1, ha, q[1]);
+    ng_axpy(f->pb, 1, hb, q[2]);
+    memcpy(q[3], f->pb, sizeof q[3]);
+    return g;
+}
+
+/* The net of a strip triangle of an extruded surface (above); 0 when t is
+ * none. */
+static int extruded_net(const ng_surface *s, size_t t, double net[30])
+{
+    strip_profile f;
+    if (!profile_of(s, t, &f))
+    {
+        return 0;
+    }
+    double q[4][3];
+    profile_arc(&f, q);
+    for (int c = 0; c < 10; ++c)
+    {
+        const int *x = arc_exponents[c];
+        int m = (int)(x[0]*f.u[0] + x[1]*f.u[1] + x[2]*f.u[2]);
+        double height = (x[0]*f.w[0] + x[1]*f.w[1] + x[2]*f.w[2])/3;
+        ng_axpy(q[m], height, s->extrusion, net + 3*c);
+    }
+    /* the corners exactly where they are */
+    for (int k = 0; k < 3; ++k)
+    {
+        memcpy(net + 3*k, s->points + 3*s->tris[3*t + k], 3*sizeof *net);
+    }
+    return 1;
+}
+
+/*
+ * The edges of the strip triangles that run across the profile (all but
+ * the rungs) follow the swept profile, whatever their flags: a rim edge
+ * that is a crease against an end cap is the profile's arc in the cap's
+ * plane, so the cap's patch meets the strip's, and Nagata's quadratic is
+ * swept exactly (its diagonal's coefficient is the profile edge's; from the
+ * corner normals themselves it is only while they are normal to e).  Arc:
+ * the handles of the swept cubic Q(u) + w e along the side; Nagata: the
+ * profile's coefficient (a quadratic's is the same read either way).
+ */
+static void sweep_strip_edges(ng_surface *s)
+{
+    for (size_t t = 0; t < s->n_tris; ++t)
+    {
+        strip_profile f;
+        if (!profile_of(s, t, &f))
+        {
+            continue;
+        }
+        double q[4][3], c[3];
+        ng_edge_guard g;
+        if (s->config.model == NG_MODEL_ARC)
+        {
+            g = profile_arc(&f, q);
+        }
+        else
+        {
+            g = ng_edge_coeff(f.p[f.lone], f.pb, f.na, f.nb, &s->config, c);
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+            int kb = (k + 1)%3;
+            ng_index e = s->tri_edges[3*t + k];
+            if (f.u[k] == f.u[kb])
+            {
+                /* the rung: straight, whatever its normals' tilts along e */
+                double d[3];
+                ng_sub(s->points + 3*s->tris[3*t + kb], s->points + 3*s->tris[3*t + k], d);
+                memset(s->edge_c + 3*e, 0, 3*sizeof *s->edge_c);
+                if (s->config.model == NG_MODEL_ARC)
+                {
+                    int lower_first = s->tris[3*t + k] < s->tris[3*t + kb];
+                    for (int i = 0; i < 3; ++i)
+                    {
+                        s->edge_h[6*e + (lower_first ? 0 : 3) + i] = d[i]/3;
+                        s->edge_h[6*e + (lower_first ? 3 : 0) + i] = -d[i]/3;
+                    }
+                }
+                continue;
+            }
+            s->edge_flags[e] &= (unsigned char)~NG_EDGE_GUARDED;
+            if (g == NG_EDGE_LIMITED)
+            {
+                s->edge_flags[e] |= NG_EDGE_GUARDED;
+            }
+            if (s->config.model != NG_MODEL_ARC)
+            {
+                memcpy(s->edge_c + 3*e, c, sizeof c);
+                continue;
+            }
+            /* handles at the side's ends, from A's end (u = 0) to B's */
+            int from_a = f.u[k] == 0;
+            ng_index a = s->tris[3*t + (from_a ? k : kb)], b = s->tris[3*t + (from_a ? kb : k)];
+            double dw = (from_a ? f.w[kb] - f.w[k] : f.w[k] - f.w[kb])/3, ha[3], hb[3];
+            ng_sub(q[1], q[0], ha);
+            ng_sub(q[2], q[3], hb);
+            ng_axpy(ha, dw, s->extrusion, ha);
+            ng_axpy(hb, -dw, s->extrusion, hb);
+            memcpy(s->edge_h + 6*e + (a < b ? 0 : 3), ha, sizeof ha);
+            memcpy(s->edge_h + 6*e + (a < b ? 3 : 0), hb, sizeof hb);
+        }
+    }
+}
+
+/*
  * The arc model's cubic Bezier triangle over barycentric (b1, b2, b3) =
  * (1 - eta, eta - zeta, zeta) of (x00, x10, x11):
  *     x = sum_{i+j+k=3} 3!/(i! j! k!) b1^i b2^j b3^k P_ijk.
@@ -458,6 +732,10 @@ static void arc_midpoint_normals(const ng_surface *s, size_t t, double net[30])
  */
 static void arc_net(const ng_surface *s, size_t t, double net[30])
 {
+    if (extruded_net(s, t, net))
+    {
+        return;
+    }
     for (int k = 0; k < 3; ++k)
     {
         ng_index a = s->tris[3*t + k], b = s->tris[3*t + (k + 1)%3];
@@ -562,6 +840,7 @@ static void build_edge_curves(ng_surface *s)
     {
         done[e] &= 0x7f;
     }
+    sweep_strip_edges(s);
 }
 
 /*
@@ -643,6 +922,10 @@ void ng_net_box(const ng_surface *s, ng_index t, double lo[3], double hi[3])
 
 void ng_build_patches(ng_surface *s)
 {
+    if (s->config.model != NG_MODEL_FLAT)
+    {
+        detect_extrusion(s);
+    }
     build_edge_curves(s);
     for (size_t t = 0; t < s->n_tris; ++t)
     {

@@ -20,6 +20,7 @@ ng_surface_config ng_surface_config_default(void)
     c.max_coeff_ratio = 1.0;
     c.max_arc_ratio = 4.0;
     c.zero_area_tol = 1e-12;
+    c.extrusion_tol = 1e-5;
     c.orient_consistently = 0;
     return c;
 }
@@ -34,7 +35,8 @@ static int config_is_valid(const ng_surface_config *c)
         && c->max_tangent_ratio >= 0 && c->max_tangent_ratio < 1
         && c->max_coeff_ratio > 0 && isfinite(c->max_coeff_ratio)
         && c->max_arc_ratio >= 1 && isfinite(c->max_arc_ratio)
-        && c->zero_area_tol >= 0 && c->zero_area_tol < 1;
+        && c->zero_area_tol >= 0 && c->zero_area_tol < 1
+        && c->extrusion_tol >= 0 && c->extrusion_tol < 1e-2;
 }
 
 void ng_surface_destroy(ng_surface *s)
@@ -542,6 +544,8 @@ static void compute_info(ng_surface *s)
         info->n_crease_edges += (s->edge_flags[e] & NG_EDGE_CREASE) != 0;
         info->n_guarded_edges += (s->edge_flags[e] & NG_EDGE_GUARDED) != 0;
     }
+    memcpy(info->extrusion, s->extrusion, sizeof info->extrusion);
+    info->n_extruded_triangles = s->n_extruded;
 }
 
 /* The arguments and the input: sizes within the index type, the config

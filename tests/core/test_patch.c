@@ -353,6 +353,183 @@ static void test_derivatives_match_differences(void **state)
     ng_shape_free(&m);
 }
 
+/*
+ * A 2D tool: one row of quads on a circle of radius R about the z axis,
+ * facets from th0 to th1 [deg] between heights z0 and z1, normals towards
+ * the axis, each quad split along one diagonal (split 0 or 1) or the two in
+ * turn (2); caps adds an end cap fanned from the axis at each height.  The
+ * points are turned by rot (a row-major rotation) to put the extrusion off
+ * the axes.
+ */
+typedef struct strip_mesh
+{
+    size_t n_points, n_triangles;
+    double points[3*128];
+    ng_index triangles[3*256];
+} strip_mesh;
+
+static void make_strip(strip_mesh *m, int n, double th0, double th1, double z0,
+                       double z1, int split, int caps, const double rot[9])
+{
+    const double R = 64;
+    m->n_points = 0;
+    m->n_triangles = 0;
+    for (int i = 0; i <= n; ++i)
+    {
+        double a = (th0 + (th1 - th0)*i/n)*TEST_PI/180;
+        for (int k = 0; k < 2; ++k)
+        {
+            double x[3] = {R*cos(a), R*sin(a), k ? z1 : z0};
+            double *p = m->points + 3*m->n_points++;
+            for (int r = 0; r < 3; ++r) p[r] = rot[3*r]*x[0] + rot[3*r + 1]*x[1] + rot[3*r + 2]*x[2];
+        }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+        ng_index a0 = 2*i, a1 = 2*i + 1, b0 = 2*i + 2, b1 = 2*i + 3;
+        ng_index q0[6] = {a0, b1, b0, a0, a1, b1}, q1[6] = {a0, a1, b0, a1, b1, b0};
+        int s = split == 2 ? i%2 : split;
+        memcpy(m->triangles + 3*m->n_triangles, s ? q1 : q0, sizeof q0);
+        m->n_triangles += 2;
+    }
+    if (caps)
+    {
+        for (int k = 0; k < 2; ++k)
+        {
+            double x[3] = {0, 0, k ? z1 : z0};
+            ng_index c = (ng_index)m->n_points;
+            double *p = m->points + 3*m->n_points++;
+            for (int r = 0; r < 3; ++r) p[r] = rot[3*r]*x[0] + rot[3*r + 1]*x[1] + rot[3*r + 2]*x[2];
+            for (int i = 0; i < n; ++i)
+            {
+                ng_index *t = m->triangles + 3*m->n_triangles++;
+                ng_index u = 2*i + k, v = 2*(i + 1) + k;
+                t[0] = c;
+                t[1] = k ? v : u;
+                t[2] = k ? u : v;
+            }
+        }
+    }
+}
+
+/* Largest |gap - delta|/R of points delta = 0.1 inside the strip's circle at
+ * the height z (before rot), over the middle 60% of its angles. */
+static double strip_gap_error(const ng_surface *s, double th0, double th1, double z,
+                              const double rot[9])
+{
+    const double R = 64, delta = 0.1;
+    double worst = 0;
+    for (int j = 0; j <= 1000; ++j)
+    {
+        double a = (th0 + (th1 - th0)*(0.2 + 0.6*j/1000))*TEST_PI/180;
+        double x[3] = {(R - delta)*cos(a), (R - delta)*sin(a), z}, p[3];
+        for (int r = 0; r < 3; ++r) p[r] = rot[3*r]*x[0] + rot[3*r + 1]*x[1] + rot[3*r + 2]*x[2];
+        ng_projection pr;
+        assert_int_equal(ng_project_point(s, p, 10, -1, NULL, &pr), NG_OK);
+        worst = fmax(worst, fabs(pr.gap - delta)/R);
+    }
+    return worst;
+}
+
+/* The arc model on a 2D tool (a strip extruded along e): the swept arc of
+ * the profile, so the same surface whichever diagonal split each quad and
+ * at every height, within the cubic's error of the circle, O(theta^6) R
+ * (5.8e-9 R at 15 degrees); with end caps, and extruded off the axes.
+ * Nagata's swept quadratic likewise (its error is the quadratic's).
+ * Without the detection (extrusion_tol 0) the cubic triangle's centre
+ * leaves 6e-7 R at 15 degrees, depending on the height, and end caps,
+ * whose rims are straight creases, pull the strip off the circle by 3e-3 R. */
+static void test_arc_swept_strips(void **state)
+{
+    (void)state;
+    const double c = cos(0.3), sn = sin(0.3);
+    const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const double turned[9] = {c, 0, sn, sn*sn, c, -sn*c, -sn*c, sn, c*c};
+    const struct { int n; double th0, th1, z0, z1; } strips[2] = {
+        {12, 0, 180, 0, 1}, {13, -4, 94, -1, 2}};
+    for (int k = 0; k < 2; ++k)
+    {
+        double first = -1, spread = 0, worst = 0, unswept = 0, capped = 0;
+        double nagata_lo = HUGE_VAL, nagata_hi = 0;
+        for (int variant = 0; variant < 8; ++variant)
+        {
+            int split = variant%3, caps = variant >= 3 && variant < 6, off = variant >= 6;
+            const double *rot = off ? turned : identity;
+            strip_mesh m;
+            make_strip(&m, strips[k].n, strips[k].th0, strips[k].th1, strips[k].z0,
+                       strips[k].z1, split, caps, rot);
+            ng_surface_input in = {m.n_points, m.points, m.n_triangles, m.triangles, NULL};
+            ng_surface *nagata = NULL;
+            assert_int_equal(ng_surface_build(&in, NULL, &nagata, NULL), NG_OK);
+            for (int h = 0; h < 2; ++h)
+            {
+                double z = strips[k].z0 + (h ? 0.5 : 0.2)*(strips[k].z1 - strips[k].z0);
+                double e = strip_gap_error(nagata, strips[k].th0, strips[k].th1, z, rot);
+                nagata_lo = fmin(nagata_lo, e);
+                nagata_hi = fmax(nagata_hi, e);
+            }
+            ng_surface_destroy(nagata);
+            for (int detect = 1; detect >= 0; --detect)
+            {
+                ng_surface_config cfg = ng_surface_config_default();
+                cfg.model = NG_MODEL_ARC;
+                if (!detect) cfg.extrusion_tol = 0;
+                ng_surface *s = NULL;
+                ng_surface_info info;
+                assert_int_equal(ng_surface_build(&in, &cfg, &s, &info), NG_OK);
+                double axis[3] = {rot[2], rot[5], rot[8]};
+                if (detect)
+                {
+                    assert_int_equal(info.n_extruded_triangles, 2*strips[k].n);
+                    assert_true(fabs(dot3(info.extrusion, axis)) > 1 - 1e-12);
+                }
+                else
+                {
+                    assert_int_equal(info.n_extruded_triangles, 0);
+                }
+                for (int h = 0; h < 2; ++h)
+                {
+                    double z = strips[k].z0 + (h ? 0.5 : 0.2)*(strips[k].z1 - strips[k].z0);
+                    double e = strip_gap_error(s, strips[k].th0, strips[k].th1, z, rot);
+                    if (!detect)
+                    {
+                        if (caps) capped = fmax(capped, e);
+                        else unswept = fmax(unswept, e);
+                        continue;
+                    }
+                    if (first < 0) first = e;
+                    spread = fmax(spread, fabs(e - first));
+                    worst = fmax(worst, e);
+                }
+                ng_surface_destroy(s);
+            }
+        }
+        double theta = (strips[k].th1 - strips[k].th0)/strips[k].n;
+        REPORT("strip of %d facets of %.1f deg: swept arc error %.2e R, spread over splits, "
+               "caps, heights and a turned axis %.2e R; cubic triangles %.2e R, "
+               "with caps (straight crease rims) %.2e R",
+               strips[k].n, theta, worst, spread, unswept, capped);
+        /* Nagata's quadratic, swept: (cos(t/2) + sec(t/2))/2 - 1 of R at
+         * the facets' middles, with caps too */
+        double half = theta*TEST_PI/360, nagata_exact = (cos(half) + 1/cos(half))/2 - 1;
+        REPORT("  Nagata: error %.4e R to %.4e R (its quadratic's %.4e R)",
+               nagata_lo, nagata_hi, nagata_exact);
+        assert_true(nagata_hi - nagata_lo < 1e-6*nagata_exact);
+        assert_true(fabs(nagata_hi/nagata_exact - 1) < 0.02);
+        /* theta^6 scaling of the 15-degree figure */
+        double bound = 2.5e-8*pow(theta/15, 6);
+        assert_true(worst < bound);
+        assert_true(spread < 1e-3*bound);
+        assert_true(unswept > 10*worst);
+    }
+    /* a closed surface is no strip */
+    ng_shape sphere = ng_shape_sphere(2, 1.0);
+    ng_surface *s = test_build(&sphere, NG_MODEL_ARC, NG_NORMALS_JET);
+    assert_int_equal(ng_surface_get_info(s)->n_extruded_triangles, 0);
+    ng_surface_destroy(s);
+    ng_shape_free(&sphere);
+}
+
 int run_patch_tests(void)
 {
     const struct CMUnitTest tests[] = {
@@ -365,6 +542,7 @@ int run_patch_tests(void)
         cmocka_unit_test(test_flat_model),
         cmocka_unit_test(test_box_contains_patch),
         cmocka_unit_test(test_derivatives_match_differences),
+        cmocka_unit_test(test_arc_swept_strips),
     };
     return cmocka_run_group_tests_name("patch", tests, NULL, NULL);
 }

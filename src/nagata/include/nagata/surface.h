@@ -101,6 +101,13 @@ typedef struct ng_surface_config
      * has zero area (slivers above it are accepted). */
     double zero_area_tol;            /* default 1e-12 */
 
+    /* The arc model sweeps the profile's arc along e when the surface is
+     * extruded along e (every triangle has two corners at one point of the
+     * profile, or is an end cap normal to e: a 2D tool, patch.c): points
+     * closer than extrusion_tol*(box diagonal) across e are one profile
+     * point.  0 turns the detection off. */
+    double extrusion_tol;            /* default 1e-5 */
+
     /* Triangles oriented against their neighbours (CAD exports) are flipped
      * to agree with them, the orientation holding the larger area winning in
      * each connected piece, and counted in info.n_flipped_triangles; 0 fails
@@ -137,6 +144,9 @@ typedef struct ng_surface_info
     size_t n_guarded_edges;          /* edges whose coefficient the guard limited */
     double mean_edge_length;
     double bbox_diagonal;
+    double extrusion[3];             /* arc model: the unit direction the surface
+                                        is extruded along, or 0 (extrusion_tol) */
+    size_t n_extruded_triangles;     /* its triangles with a swept-arc patch */
 } ng_surface_info;
 
 /* Whether the triangle (a, b, c) has zero area in the sense of the build:
