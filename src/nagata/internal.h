@@ -226,6 +226,9 @@ static inline void ng_tangent_basis(const double n[3], double t1[3], double t2[3
  * (patch.c): a profile tilted by more than 6 degrees out of the plane normal
  * to e is no 2D tool's */
 #define NG_EXTRUSION_NORMAL 0.1
+/* [rad] an arc edge whose end tangents leave the chord at angles a0, a1
+ * with max > 3 min + NG_ARC_SKEW_FLOOR is no smooth curve's (patch.c) */
+#define NG_ARC_SKEW_FLOOR 0.01
 
 static inline void ng_widen_cos_range(const double q[3], const double w[3],
                                       const double u[3], double *lo, double *hi)

@@ -226,6 +226,45 @@ static void crease_tangents(const ng_surface *s, size_t t, int k, double t0[3],
     ng_cross(s->corner_normals + 9*t + 3*kb, s->corner_normals + 9*u + 3*kub, t1);
 }
 
+/*
+ * The guard of an arc edge.  A circular arc leaves its chord at the same
+ * angle at both ends, and a smooth convex curve at angles within a factor 2
+ * of each other (2 where one end is straight); a cubic handle three times as
+ * steep as the other, by more than NG_ARC_SKEW_FLOOR, comes from a normal
+ * averaged across a corner of a CAD part below the feature angle, tilted at
+ * one end of a straight edge only.  Such an edge is Nagata's guarded
+ * quadratic, degree-raised: h0 = (d - c)/3, h1 = -(d + c)/3 (its guard
+ * keeps that edge nearly straight).  The cubic arc would follow the tangents
+ * it was given, and bulged OpenFOAM's opencfd_text by 11% of an edge off
+ * its flat faces, where Nagata stays within 0.05%.  Returns whether it
+ * changed the handles.
+ */
+static int guard_handles(const double x0[3], const double x1[3], const double n0[3],
+                         const double n1[3], const ng_surface_config *cfg,
+                         double h0[3], double h1[3])
+{
+    double c[3], d[3], len0 = ng_norm(h0), len1 = ng_norm(h1);
+    ng_sub(x1, x0, d);
+    double len = ng_norm(d);
+    if (!(len0 > 0) || !(len1 > 0) || !(len > 0))
+    {
+        return 0;
+    }
+    double a0 = acos(fmax(-1, fmin(1, ng_dot(h0, d)/(len0*len))));
+    double a1 = acos(fmax(-1, fmin(1, -ng_dot(h1, d)/(len1*len))));
+    if (fmax(a0, a1) <= 3*fmin(a0, a1) + NG_ARC_SKEW_FLOOR)
+    {
+        return 0;
+    }
+    ng_edge_coeff(x0, x1, n0, n1, cfg, c);
+    for (int i = 0; i < 3; ++i)
+    {
+        h0[i] = (d[i] - c[i])/3;
+        h1[i] = -(d[i] + c[i])/3;
+    }
+    return 1;
+}
+
 /* Arc-model handles of the edge on side k of triangle t, stored from the
  * edge's lower point index. */
 static void arc_handles_of_side(ng_surface *s, size_t t, int k)
@@ -258,9 +297,9 @@ static void arc_handles_of_side(ng_surface *s, size_t t, int k)
     }
     else
     {
-        guarded = ng_arc_handles(x0, x1, s->corner_normals + 3*h,
-                                 s->corner_normals + 9*t + 3*kb, h0, h1)
-                  == NG_EDGE_LIMITED;
+        const double *n0 = s->corner_normals + 3*h, *n1 = s->corner_normals + 9*t + 3*kb;
+        guarded = ng_arc_handles(x0, x1, n0, n1, h0, h1) == NG_EDGE_LIMITED;
+        guarded |= guard_handles(x0, x1, n0, n1, &s->config, h0, h1);
     }
     if (guarded)
     {
@@ -379,6 +418,15 @@ static void arc_derivative(const double net[30], const double b[3], const double
 static void arc_midpoint_normals(const ng_surface *s, size_t t, double net[30])
 {
     double M[3][3] = {{0}}, r[3] = {0, 0, 0}, weight = 0;
+    int trusted = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        trusted += !(s->edge_flags[s->tri_edges[3*t + k]] & (NG_EDGE_CREASE | NG_EDGE_GUARDED));
+    }
+    if (trusted < 2)
+    {
+        return; /* one edge's normal alone would tilt the patch about the others */
+    }
     for (int k = 0; k < 3; ++k)
     {
         if (s->edge_flags[s->tri_edges[3*t + k]] & (NG_EDGE_CREASE | NG_EDGE_GUARDED))
@@ -605,12 +653,17 @@ static int profile_of(const ng_surface *s, size_t t, strip_profile *f)
     return ng_normalise(f->na) > 0 && ng_normalise(f->nb) > 0;
 }
 
-/* The cubic net Q0..Q3 of the profile's arc from A to B. */
-static ng_edge_guard profile_arc(const strip_profile *f, double q[4][3])
+/* The cubic net Q0..Q3 of the profile's arc from A to B, guarded. */
+static ng_edge_guard profile_arc(const ng_surface *s, const strip_profile *f,
+                                 double q[4][3])
 {
     double ha[3], hb[3];
     const double *pa = f->p[f->lone];
     ng_edge_guard g = ng_arc_handles(pa, f->pb, f->na, f->nb, ha, hb);
+    if (guard_handles(pa, f->pb, f->na, f->nb, &s->config, ha, hb))
+    {
+        g = NG_EDGE_LIMITED;
+    }
     memcpy(q[0], pa, sizeof q[0]);
     ng_axpy(pa, 1, ha, q[1]);
     ng_axpy(f->pb, 1, hb, q[2]);
@@ -628,7 +681,7 @@ static int extruded_net(const ng_surface *s, size_t t, double net[30])
         return 0;
     }
     double q[4][3];
-    profile_arc(&f, q);
+    profile_arc(s, &f, q);
     for (int c = 0; c < 10; ++c)
     {
         const int *x = arc_exponents[c];
@@ -667,7 +720,7 @@ static void sweep_strip_edges(ng_surface *s)
         ng_edge_guard g;
         if (s->config.model == NG_MODEL_ARC)
         {
-            g = profile_arc(&f, q);
+            g = profile_arc(s, &f, q);
         }
         else
         {
