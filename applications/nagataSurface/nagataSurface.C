@@ -18,7 +18,7 @@ Usage
 
     \table
         Option          | Description                               | Required | Default
-        -surfaceModel   | nagata, flat or arc                       | no       | nagata
+        -surfaceModel   | arc, nagata or flat                       | no       | arc
         -pointNormals   | jet, angle, equal, area, max, fit or file | no       | jet
         -featureAngle   | crease angle [deg]                        | no       | 60
         -flipNormals    | reverse the normals                       | no       | off
@@ -191,7 +191,7 @@ static void addOptions()
     argList::noParallel();
     argList::noFunctionObjects();
     argList::addArgument("surfaceFile");
-    argList::addOption("surfaceModel", "word", "nagata (default), flat or arc");
+    argList::addOption("surfaceModel", "word", "arc (default), nagata or flat");
     argList::addOption("pointNormals", "word", "jet (default), angle, equal, area, max, fit or file");
     argList::addOption("featureAngle", "deg", "crease angle (default 60)");
     argList::addBoolOption("flipNormals", "reverse the side the gap is positive on");
@@ -249,7 +249,14 @@ static void reportSurface
         << "    crease edges   " << info.n_crease_edges
         << " (feature angle " << cfg.feature_angle << " deg)" << nl
         << "    guarded edges  " << info.n_guarded_edges << nl
-        << "    mean edge      " << info.mean_edge_length << nl
+        << "    mean edge      " << info.mean_edge_length << nl;
+    if (info.n_extruded_triangles)
+    {
+        Info<< "    extruded along (" << info.extrusion[0] << " "
+            << info.extrusion[1] << " " << info.extrusion[2] << "): "
+            << info.n_extruded_triangles << " strip triangles, the profile swept exactly" << nl;
+    }
+    Info
         << "    flat to " << nagataRigidSurface::modelNames()[cfg.model]
         << " distance: max " << maxDist << ", mean " << meanDist
         << " (" << maxDist/max(info.mean_edge_length, VSMALL)

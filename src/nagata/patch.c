@@ -606,6 +606,13 @@ static void detect_extrusion(ng_surface *s)
             }
             if (t == s->n_tris && strips > 1)
             {
+                int big = 0;
+                for (int i = 1; i < 3; ++i) big = fabs(e[i]) > fabs(e[big]) ? i : big;
+                if (e[big] < 0)
+                {
+                    ng_scale(e, -1); /* reported with its largest component positive */
+                }
+                for (int i = 0; i < 3; ++i) e[i] += 0.0; /* and no -0 */
                 memcpy(s->extrusion, e, sizeof e);
                 s->n_extruded = strips;
                 s->extrusion_tol = tol;

@@ -24,7 +24,7 @@ Usage
     \table
         Property         | Description                                  | Required | Default
         surface          | surface file in constant/triSurface          | yes      |
-        surfaceModel     | nagata, flat or arc                          | no       | nagata
+        surfaceModel     | arc, nagata or flat                          | no       | arc
         pointNormals     | jet, angle, equal, area, max, fit or file    | no       | jet
         featureAngle     | crease angle [deg], in [0,180]               | no       | 60
         flipNormals      | reverse the side the gap is positive on      | no       | false
@@ -50,7 +50,7 @@ Usage
     {
         type             nagataContact;
         surface          rigidTube.stl;
-        surfaceModel     nagata;
+        surfaceModel     arc;
         penaltyScale     10;
         frictionCoeff    0;
         value            uniform (0 0 0);
@@ -73,8 +73,9 @@ Note
     implicitly, by the return map's stiffness k_t mu p/|t_trial|.  Restart
     files carry contactSlipping besides the traction and position history.
 
-    Surface keywords (nagataRigidSurface): surfaceModel nagata is the
-    paper's quadratic patch, arc a cubic whose edges follow circular arcs;
+    Surface keywords (nagataRigidSurface): surfaceModel arc (the default) is
+    a cubic whose edges follow circular arcs, nagata the paper's quadratic
+    patch;
     pointNormals equal is the paper's, file takes the file's own normals
     (OBJ vn, VTK NORMALS, VTP Normals); unless flipNormals is true, the gap
     is positive on the side the surface's normals face.

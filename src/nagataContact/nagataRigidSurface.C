@@ -64,7 +64,7 @@ ng_surface_config Foam::nagataRigidSurface::readConfig(const dictionary& dict)
     using nagataKeywords::readChoice;
     ng_surface_config cfg = ng_surface_config_default();
     cfg.model =
-        readChoice(dict, "surfaceModel", surfaceModelNames, NG_MODEL_NAGATA);
+        readChoice(dict, "surfaceModel", surfaceModelNames, NG_MODEL_ARC);
     cfg.normals =
         readChoice(dict, "pointNormals", pointNormalsNames, NG_NORMALS_JET);
     cfg.feature_angle = nagataKeywords::readScalar(dict, "featureAngle", 60, 0, 180);
@@ -560,6 +560,14 @@ Foam::nagataRigidSurface::nagataRigidSurface
         << " creases, " << info.n_guarded_edges << " guarded), model "
         << modelNames()[config.model] << ", read and built in " << seconds
         << " s" << endl;
+    if (info.n_extruded_triangles)
+    {
+        Info<< "nagataContact: surface " << file_.name()
+            << ": extruded along ("
+            << info.extrusion[0] << " " << info.extrusion[1] << " "
+            << info.extrusion[2] << "), " << info.n_extruded_triangles
+            << " strip triangles: the profile is swept exactly" << endl;
+    }
 }
 
 

@@ -22,16 +22,21 @@ Usage
     \table
         Property     | Description                               | Required | Default
         surface      | surface file in constant/triSurface       | yes      |
-        surfaceModel | nagata, flat or arc                       | no       | nagata
+        surfaceModel | arc, nagata or flat                       | no       | arc
         pointNormals | jet, angle, equal, area, max, fit or file | no       | jet
         featureAngle | crease angle [deg], in [0,180]            | no       | 60
         flipNormals  | reverse the side the gap is positive on   | no       | false
     \endtable
 
 Note
-    surfaceModel: nagata, the paper's quadratic Nagata patches; flat, the
-    triangles themselves; arc, cubic Bezier triangles whose edges follow
-    circular arcs.
+    surfaceModel: arc (the default), cubic Bezier triangles whose edges
+    follow circular arcs, with Nagata's guarded edge where the normals fit
+    no smooth curve (a CAD corner below the feature angle); nagata, the
+    paper's quadratic Nagata patches; flat, the triangles themselves.  A
+    surface extruded along one direction (a 2D tool: every triangle has two
+    corners at one profile point, or is an end cap) gets its profile swept
+    exactly in either curved model, whichever diagonal split its quads; the
+    log line says so.
 
     pointNormals: jet, an osculating jet fitted to the neighbours (order 4
     on irregular meshes); angle, area and max, the face normals weighted by

@@ -440,6 +440,77 @@ check_arc_ring()
     return $ok
 }
 
+# 2D tools as one writes them: a half ring of 12 facets of 15 degrees (D)
+# and 14 facets of 90/13 degrees (E), turned off the symmetry planes, quads
+# split in turn or along the other diagonal, off-centre on the slab, with the
+# default settings.  The mean radial stress within 0.3% of Lame and its
+# ripple at most 0.5% (measured +0.05% and 0.15%, the conformal tool A's
+# ripple: the body's own); the log says the profile is swept.  With
+# surfaceModel nagata D ripples by 12.7% (its quadratic's 3.7e-5 R).
+check_tube_strips()
+{
+    cp -r "$top/tutorials/compressedTube" . && cd compressedTube && ./Allclean > /dev/null 2>&1
+    ./Allrun -only "D-default E-default" > log.Allrun 2>&1 || { tail -n 20 log.Allrun; return 1; }
+    local ok=0 v e o
+    for v in D-default E-default
+    do
+        e=$(csv_field results.csv $v error)
+        o=$(csv_field results.csv $v oscillation)
+        within "$e" -0.003 0.003 || { echo "FAIL: $v error against Lame $e (limit 0.3%)"; ok=1; }
+        within "$o" 0 0.005 || { echo "FAIL: $v oscillation $o (limit 0.5%)"; ok=1; }
+        grep -q 'extruded along (0 0 1).*the profile is swept exactly' run/$v/log.solidDisplacementFoam \
+            || { echo "FAIL: $v: no 'extruded along (0 0 1)' line in the log"; ok=1; }
+    done
+    [ "$ok" = 0 ] && echo "default settings: D error $(csv_field results.csv D-default error), oscillation $(csv_field results.csv D-default oscillation); E error $(csv_field results.csv E-default error), oscillation $(csv_field results.csv E-default oscillation)"
+    return $ok
+}
+
+# The arc model (the default) on OpenFOAM's own CAD surfaces: every file
+# builds, and the smoothed surface departs from the facets by at most 3x
+# as much as Nagata's (measured: at most 2.1x, opencfd_text, where both are
+# under 0.06% of an edge; 1.0x on the mixer's stirrer, vessel and rotating
+# part, whose blades are sheets with corners below the feature angle; it
+# was 27x on opencfd_text before the arc edges took Nagata's guarded
+# quadratic where the normals fit no smooth curve).
+check_tutorial_surfaces()
+{
+    local tut="$top/build/OpenFOAM-v1912/tutorials" ok=0 n=0 f rel m
+    for rel in \
+        multiphase/interFoam/RAS/mixerVesselAMI/constant/triSurface/stirrer.stl \
+        multiphase/interFoam/RAS/mixerVesselAMI/constant/triSurface/rotating.stl \
+        multiphase/interFoam/RAS/mixerVesselAMI/constant/triSurface/vessel.stl \
+        multiphase/interFoam/RAS/mixerVesselAMI/constant/triSurface/sparger.stl \
+        mesh/foamyHexMesh/simpleShapes/constant/triSurface/cone.stl \
+        mesh/foamyHexMesh/simpleShapes/constant/triSurface/sphere.stl \
+        incompressible/pimpleFoam/RAS/propeller/constant/triSurface/propellerStem1.obj \
+        incompressible/pimpleFoam/RAS/rotatingFanInRoom/constant/triSurface/fan.stl \
+        mesh/snappyHexMesh/motorBike_leakDetection/constant/triSurface/bag_open.obj \
+        mesh/snappyHexMesh/gap_detection/constant/triSurface/mech_test.obj \
+        mesh/snappyHexMesh/opposite_walls/constant/triSurface/gap1.stl \
+        mesh/foamyQuadMesh/OpenCFD/constant/triSurface/opencfd_text.stl \
+        mesh/foamyQuadMesh/jaggedBoundary/constant/triSurface/jaggedBoundary.stl \
+        heatTransfer/buoyantSimpleFoam/simpleCarSolarPanel/constant/triSurface/simpleCar.stl \
+        compressible/rhoSimpleFoam/gasMixing/injectorPipe/constant/triSurface/walls.stl
+    do
+        f="$tut/$rel"
+        [ -f "$f" ] || { echo "FAIL: no $f"; ok=1; continue; }
+        local dn da
+        for m in nagata arc
+        do
+            nagataSurface "$f" -surfaceModel $m -refine 2 -output "out_$m" > "log.$(basename "$f").$m" 2>&1 \
+                || { echo "FAIL: nagataSurface -surfaceModel $m $f"; tail -n 5 "log.$(basename "$f").$m"; ok=1; continue 2; }
+        done
+        dn=$(sed -n 's/.*flat to nagata distance: max \([^,]*\),.*/\1/p' "log.$(basename "$f").nagata")
+        da=$(sed -n 's/.*flat to arc distance: max \([^,]*\),.*/\1/p' "log.$(basename "$f").arc")
+        n=$((n + 1))
+        awk -v f="$(basename "$f")" -v dn="$dn" -v da="$da" 'BEGIN {
+            printf "%-22s nagata %.3e arc %.3e ratio %.2f\n", f, dn, da, da/(dn + 1e-300)
+            exit !(da <= 3*dn + 1e-12) }' || { echo "FAIL: $(basename "$f"): arc $da, above 3x Nagata's $dn"; ok=1; }
+    done
+    [ "$ok" = 0 ] && echo "$n OpenFOAM tutorial surfaces: arc within 3x of Nagata's distance from the facets"
+    return $ok
+}
+
 # The paper's 5.2 case against CalculiX: the tutorial's contactor and drive,
 # Nagata on the 2484-triangle tube, against ccx on the same nodes with the
 # same penalty (tests/reference/calculix/halfTube, node-to-surface) on a
