@@ -512,7 +512,8 @@ static void arc_midpoint_normals(const ng_surface *s, size_t t, double net[30])
  * The surface counts as extruded along e when every triangle either has a
  * rung and corner normals within NG_EXTRUSION_NORMAL of normal to e, or lies
  * in a plane normal to e (an end cap, which keeps the usual net), and two or
- * more have rungs (one triangle has a rung along each of its sides); e is
+ * more have rungs (one triangle has a rung along each of its sides), and
+ * its normals are not all parallel (a plane has nothing to sweep); e is
  * taken from the edges of the first, the middle and the last triangle.
  */
 static int strip_rung(const ng_surface *s, size_t t, const double e[3], double tol,
@@ -569,6 +570,19 @@ static void detect_extrusion(ng_surface *s)
     ng_sub(hi, lo, diag);
     double tol = s->config.extrusion_tol*ng_norm(diag);
     if (!(tol > 0))
+    {
+        return;
+    }
+    /* a plane has nothing to sweep */
+    size_t nc = 3*s->n_tris, c;
+    for (c = 1; c < nc; ++c)
+    {
+        if (ng_dot(s->corner_normals + 3*c, s->corner_normals) < 1 - 1e-12)
+        {
+            break;
+        }
+    }
+    if (c == nc)
     {
         return;
     }

@@ -4,6 +4,7 @@
 
 #include "nagataFileNormals.H"
 #include "nagataVtpReader.H"
+#include "nagataObjReader.H"
 #include "IFstream.H"
 #include "IStringStream.H"
 
@@ -36,6 +37,7 @@ using NormalMap = std::map<Key, std::array<double, 3>>;
 
 
 // OBJ: the normal of each point from the vn its face corners name
+// (nagataObjReader: the points the surface was built from)
 static NormalMap readObj
 (
     const Foam::fileName& file,
@@ -43,81 +45,22 @@ static NormalMap readObj
     long& nConflicting
 )
 {
-    std::ifstream is(file.c_str());
-    std::vector<Key> points, normals;
-    std::vector<long> normalOf;
-    std::string line;
-    long lineNo = 0;
-    nConflicting = 0;
-    while (std::getline(is, line))
+    const Foam::nagataObjReader::surface obj(Foam::nagataObjReader::read(file, dict));
+    if (obj.normals.empty())
     {
-        ++lineNo;
-        std::istringstream ls(line);
-        std::string tag;
-        ls >> tag;
-        if (tag == "v" || tag == "vn")
-        {
-            Key x;
-            if (!(ls >> x[0] >> x[1] >> x[2]))
-            {
-                fail(dict, file, "line " + std::to_string(lineNo) + ": '"
-                     + tag + "' needs three numbers");
-            }
-            (tag == "v" ? points : normals).push_back(x);
-            if (tag == "v")
-            {
-                normalOf.push_back(-1);
-            }
-        }
-        else if (tag == "f")
-        {
-            std::string corner;
-            while (ls >> corner)
-            {
-                const std::size_t a = corner.find('/');
-                const std::size_t b =
-                    a == std::string::npos ? a : corner.find('/', a + 1);
-                if (b == std::string::npos)
-                {
-                    continue;   // no normal index on this corner
-                }
-                long v = std::atol(corner.substr(0, a).c_str());
-                long n = std::atol(corner.substr(b + 1).c_str());
-                v = v < 0 ? long(points.size()) + v : v - 1;
-                n = n < 0 ? long(normals.size()) + n : n - 1;
-                if
-                (
-                    v < 0 || v >= long(points.size())
-                 || n < 0 || n >= long(normals.size())
-                )
-                {
-                    fail(dict, file, "line " + std::to_string(lineNo)
-                         + ": face corner '" + corner + "' names a vertex or"
-                         " normal that is not defined before it");
-                }
-                if (normalOf[v] < 0)
-                {
-                    normalOf[v] = n;
-                }
-                else if (normalOf[v] != n && normals[normalOf[v]] != normals[n])
-                {
-                    ++nConflicting;
-                }
-            }
-        }
-    }
-    if (normals.empty())
-    {
-        fail(dict, file, "it has no vertex normals (no 'vn' lines)");
+        fail(dict, file, "it has no vertex normals (no face corner names a 'vn')");
     }
     NormalMap map;
-    for (std::size_t i = 0; i < points.size(); ++i)
+    forAll(obj.points, i)
     {
-        if (normalOf[i] >= 0)
+        const Foam::vector& n = obj.normals[i];
+        if (Foam::magSqr(n) > 0)
         {
-            map.emplace(points[i], normals[normalOf[i]]);
+            const Foam::point& x = obj.points[i];
+            map.emplace(Key{{x.x(), x.y(), x.z()}}, std::array<double, 3>{{n.x(), n.y(), n.z()}});
         }
     }
+    nConflicting = obj.nConflicting;
     return map;
 }
 

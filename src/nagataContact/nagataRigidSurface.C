@@ -9,6 +9,7 @@
 #include "nagataStlReader.H"
 #include "nagataFileNormals.H"
 #include "nagataVtpReader.H"
+#include "nagataObjReader.H"
 #include "mergePoints.H"
 #include "OSspecific.H"
 #include "HashSet.H"
@@ -295,6 +296,11 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
     {
         return withTriangles(nagataStlReader::read(file, dict), file, dict);
     }
+    if (nagataObjReader::isObj(file))
+    {
+        const nagataObjReader::surface obj(nagataObjReader::read(file, dict));
+        return withTriangles(triSurface(obj.triangles, obj.points), file, dict);
+    }
     if (nagataVtpReader::isVtp(file))
     {
         const nagataVtpReader::surface vtp(nagataVtpReader::read(file, dict));
@@ -302,14 +308,14 @@ Foam::triSurface Foam::nagataRigidSurface::readFile
     }
     // What OpenFOAM v1912's triSurface reads (checked on Debian's build;
     // its own message for others lists no extension at all)
-    const wordList readable({"obj", "vtk", "off", "gts", "ftr", "ac", "nas", "tri"});
+    const wordList readable({"vtk", "off", "gts", "ftr", "ac", "nas", "tri"});
     if (!readable.found(file.ext()))
     {
         FatalIOErrorInFunction(dict)
             << "surface file " << file << ": the format '." << file.ext()
-            << "' is not read. Readable: .stl (ASCII or binary, the extension"
-            << " in any case), .stlb, .vtp (VTK XML PolyData), and in lower"
-            << " case .obj, .vtk (legacy), .off, .gts, .ftr, .ac, .nas, .tri"
+            << "' is not read. Readable: .stl (ASCII or binary), .stlb, .obj"
+            << " and .vtp (VTK XML PolyData), the extension in any case, and"
+            << " in lower case .vtk (legacy), .off, .gts, .ftr, .ac, .nas, .tri"
             << nl << exit(FatalIOError);
     }
 

@@ -844,6 +844,42 @@ check_bad_surface()
             exit !(F > 1 && d <= 1e-8*F)
         }' || ok=1
 
+    # OBJ, read by the project's own reader in double precision: the same
+    # force as the STL; a NaN coordinate, an index beyond the vertices and a
+    # two-corner face stop with the file and the line (OpenFOAM's reader
+    # died in readDouble with a floating-point exception on the NaN)
+    mesh_of_stl good.stl | awk 'NR == 1 { np = $1; next } NR <= np + 1 { print "v", $0; next } { print "f", $0 }' > good.obj
+    local nv
+    nv=$(grep -c '^v ' good.obj)
+    sed '1s/^v [^ ]*/v nan/' good.obj > nan.obj
+    awk '/^f/ && !d { print "f 1 2 99999"; d = 1; next } { print }' good.obj > badIndex.obj
+    awk '/^f/ && !d { print "f 1 2"; d = 1; next } { print }' good.obj > shortFace.obj
+    foamDictionary -entry boundaryField.outer.surface -set rigidTube.obj 0/D > /dev/null
+    expect_obj()
+    {
+        local file="$1" status
+        shift
+        cp "$file" constant/triSurface/rigidTube.obj
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$file 2>&1
+        status=$?
+        n=$((n + 1))
+        expect_fatal log.$file $status "$file" "rigidTube.obj" "$@" || { ok=1; return; }
+        echo "$file: $(grep -A1 -m1 'FATAL' log.$file | tail -n 1 | cut -c1-160)"
+    }
+    expect_obj nan.obj "line 1:" "'nan'" "not a finite number"
+    expect_obj badIndex.obj "line $((nv + 1)):" "names vertex 99999" "$nv are defined before it"
+    expect_obj shortFace.obj "line $((nv + 1)):" "three or more corners"
+    cp good.obj constant/triSurface/rigidTube.obj
+    rm -rf 1 postProcessing
+    solidDisplacementFoam > log.goodObj 2>&1 || { tail -n 20 log.goodObj; return 1; }
+    tail -n 1 postProcessing/contact/0/outer.dat > force.goodObj
+    paste -d' ' force.good force.goodObj | awk '{ h = NF/2
+            d = sqrt(($2 - $(h + 2))^2 + ($3 - $(h + 3))^2); F = sqrt($2^2 + $3^2)
+            printf "good.obj: force %.10g N, the STL %.10g N (%.1e relative)\n", sqrt($(h + 2)^2 + $(h + 3)^2), F, d/F
+            exit !(F > 1 && d <= 1e-12*F) }' || ok=1
+    foamDictionary -entry boundaryField.outer.surface -set rigidTube.stl 0/D > /dev/null
+
     # a surface 5 mm away from the body: zero force, nothing active
     awk -f makeTubeSurface -v R=0.070 -v n=13 -v th0=-4 -v th1=94 -v z0=-0.001 -v z1=0.002 \
         > constant/triSurface/rigidTube.stl
@@ -851,7 +887,7 @@ check_bad_surface()
     solidDisplacementFoam > log.far 2>&1 || { tail -n 20 log.far; return 1; }
     awk '!/^#/ { printf "surface 5 mm away: force (%g %g %g), %d of %d faces active\n", $2, $3, $4, $13, $14
             exit !($2 == 0 && $3 == 0 && $4 == 0 && $13 == 0) }' postProcessing/contact/0/outer.dat || ok=1
-    [ "$ok" = 0 ] && echo "$n bad surface files, each stopped with a message naming the file and the defect; reversed triangles repaired; a zero-area and a duplicate triangle dropped with a warning; a distant surface gives zero force"
+    [ "$ok" = 0 ] && echo "$n bad surface files, each stopped with a message naming the file and the defect; reversed triangles repaired; a zero-area and a duplicate triangle dropped with a warning; OBJ the STL's force; a distant surface gives zero force"
     return $ok
 }
 
@@ -917,7 +953,7 @@ check_file_normals()
     run noNormals.vtk file
     expect_fatal log.noNormals.vtk.file $? noNormals.vtk "rigidTube.vtk" "no point normals" || ok=1
     run missingNormal.obj file
-    expect_fatal log.missingNormal.obj.file $? missingNormal.obj "rigidTube.obj" "names a vertex or normal that is not defined" || ok=1
+    expect_fatal log.missingNormal.obj.file $? missingNormal.obj "rigidTube.obj" "line " "names normal" "are defined before it" || ok=1
     run good.stl file
     expect_fatal log.good.stl.file $? good.stl "rigidTube.stl" "carries no vertex normals" || ok=1
     echo "e.g. $(grep -A1 -m1 FATAL log.missingNormal.obj.file | tail -n 1 | cut -c1-160)"
@@ -1305,7 +1341,7 @@ check_moving_tool()
     grep -q '^POLYGONS 20 ' $contact && grep -q '^CELL_DATA 20' $contact \
         && grep -q '^stick 1 20 float$' $contact && grep -q '^traction 3 20 float$' $contact \
         || { echo "FAIL: $contact lacks the 20 faces or their fields"; return 1; }
-    [ "$(grep -c 'nagataContact: surface plane.stl' log.solidDisplacementFoam)" = 1 ] \
+    [ "$(grep -c 'nagataContact: surface plane.stl: .* read and built' log.solidDisplacementFoam)" = 1 ] \
         || { echo "FAIL: the surface was built more than once"; return 1; }
     awk -v mu=0.3 '!/^#/ { n++; fx[n] = $8; fn[n] = sqrt($5^2 + $6^2) }
         END {
@@ -1345,7 +1381,7 @@ check_restart()
     # defaults included (0/D gives none of these)
     local key want got
     for key in contactScheme=implicit relaxationFactor=0.5 evaluateAt=surface \
-        releaseIterations=10 surfaceModel=nagata pointNormals=jet flipNormals=false
+        releaseIterations=10 surfaceModel=arc pointNormals=jet flipNormals=false
     do
         want=${key#*=}
         key=${key%%=*}
