@@ -367,7 +367,8 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     relaxation_(settings_.relaxationFactor),
     searchRadius_(-1),
     offsetTimeIndex_(-1),
-    offsetsPending_(false)
+    offsetsPending_(false),
+    surfaceChecked_(false)
 {
     refValue() = Zero;
     refGrad() = Zero;
@@ -458,6 +459,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     searchRadius_(ptf.searchRadius_),
     offsetTimeIndex_(-1),
     offsetsPending_(ptf.offsetsPending_),
+    surfaceChecked_(ptf.surfaceChecked_),
     step_(ptf.step_)
 {
     relaxation_.forget();
@@ -495,6 +497,7 @@ Foam::nagataContactFvPatchVectorField::nagataContactFvPatchVectorField
     surfaceOffset_(ptf.surfaceOffset_),
     offsetTimeIndex_(-1),
     offsetsPending_(ptf.offsetsPending_),
+    surfaceChecked_(ptf.surfaceChecked_),
     warmPatch_(ptf.warmPatch_),
     lazy_(ptf.lazy_),
     step_(ptf.step_),
@@ -565,6 +568,10 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         beginTimeStep();
     }
     warnLastIteration();
+    if (!surfaceChecked_)
+    {
+        checkSurfaceFingerprint();
+    }
     const nagataSolverFields::formulation form = nagataSolverFields::check(*this);
     const nagataStiffness s(nagataSolverFields::stiffness(patch(), settings_, form));
     const vectorField S(nagataSolverFields::explicitTraction(*this, s.twoMuLambda, form));
@@ -739,6 +746,32 @@ void Foam::nagataContactFvPatchVectorField::evaluate
         anchorAtFaces();
         state_.positionKnown = true;
     }
+}
+
+
+// A restart whose tool file changed carries the old tool's friction history
+// and active set onto the new one: say so, once, naming the file
+void Foam::nagataContactFvPatchVectorField::checkSurfaceFingerprint()
+{
+    const nagataRigidSurface& surf = surface();
+    const word& now = surf.fingerprint();
+    if (!state_.surfaceFingerprint.empty() && state_.surfaceFingerprint != now)
+    {
+        WarningInFunction
+            << "patch " << patch().name() << ": the contact state read from "
+            << db().time().timeName(db().time().startTime().value())
+            << "/" << internalField().name()
+            << " was computed against another surface than "
+            << surf.file() << " (contactSurfaceFingerprint "
+            << state_.surfaceFingerprint << ", the file's now " << now
+            << "): its traction, active faces and friction history"
+            << " (contactPosition, contactSlipping) carry over to the new tool."
+            << " If the file changed by mistake, restore it; to start afresh"
+            << " with the new tool, remove those entries from the patch"
+            << endl;
+    }
+    state_.surfaceFingerprint = now;
+    surfaceChecked_ = true;
 }
 
 

@@ -71,7 +71,9 @@ Note
     Friction: a face keeps its last stick or slip state within NG_SLIP_BAND
     of the Coulomb limit; a sliding face is held across its slip direction
     implicitly, by the return map's stiffness k_t mu p/|t_trial|.  Restart
-    files carry contactSlipping besides the traction and position history.
+    files carry contactSlipping besides the traction and position history,
+    and contactSurfaceFingerprint, a hash of the tool file's points and
+    triangles: a restart whose tool file changed warns once.
 
     Surface keywords (nagataRigidSurface): surfaceModel arc (the default) is
     a cubic whose edges follow circular arcs, nagata the paper's quadratic
@@ -237,6 +239,9 @@ private:
         //- run that stopped) and is the next time step's
         bool offsetsPending_;
 
+        //- checkSurfaceFingerprint ran
+        bool surfaceChecked_;
+
         //- The patch each point was projected onto last (warm start)
         labelList warmPatch_;
 
@@ -307,6 +312,10 @@ private:
 
         //- searchRadius, computed once when automatic
         scalar searchRadius();
+
+        //- A run's first iteration: warn when the state read was computed
+        //- against another surface (its fingerprint), then take this one's
+        void checkSurfaceFingerprint();
 
         //- Warn once when the tool's normals seem to face away
         void warnInvertedNormals(const scalarField& gap, const scalarField& h);

@@ -37,7 +37,8 @@ Foam::nagataContactState::nagataContactState
     positionOld(s.positionOld, m),
     activeOld(s.activeOld, m),
     gap(s.gap, m),
-    positionKnown(s.positionKnown)
+    positionKnown(s.positionKnown),
+    surfaceFingerprint(s.surfaceFingerprint)
 {}
 
 
@@ -62,6 +63,8 @@ void Foam::nagataContactState::read(const dictionary& dict, const label n)
         position = vectorField("contactPosition", dict, n);
         positionKnown = true;
     }
+    surfaceFingerprint =
+        dict.getOrDefault<word>("contactSurfaceFingerprint", word::null);
 }
 
 
@@ -120,6 +123,10 @@ void Foam::nagataContactState::write(Ostream& os, const bool frictional) const
         activeFlags[i] = active[i];
     }
     activeFlags.writeEntry("contactActive", os);
+    if (!surfaceFingerprint.empty())
+    {
+        os.writeEntry("contactSurfaceFingerprint", surfaceFingerprint);
+    }
     if (frictional)
     {
         slipping.writeEntry("contactSlipping", os);

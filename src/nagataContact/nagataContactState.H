@@ -10,8 +10,8 @@ Description
     D, so that a restart continues where the run stopped.
 
     Written as contactTraction, contactTangentialTraction, contactActive
-    (0 or 1), contactPosition (once known) and, with friction,
-    contactSlipping.  The friction history (the last converged step) is
+    (0 or 1), contactPosition (once known), contactSurfaceFingerprint (the
+    tool's, once known) and, with friction, contactSlipping.  The friction history (the last converged step) is
     committed at the start of each time step and not written: the written
     current fields are the next step's history.
 
@@ -25,6 +25,7 @@ SourceFiles
 
 #include "vectorField.H"
 #include "nagataActiveSet.H"
+#include "word.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -69,6 +70,11 @@ public:
 
         //- position holds the body points (read, or set by the condition)
         bool positionKnown;
+
+        //- The fingerprint of the surface the state was computed against
+        //- (nagataRigidSurface::fingerprint), empty before a run's first
+        //- iteration; written, so that a restart can tell a changed tool
+        word surfaceFingerprint;
 
 
     // Constructors

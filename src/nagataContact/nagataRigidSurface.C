@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 
 
 
@@ -537,6 +539,35 @@ Foam::triSurface Foam::nagataRigidSurface::refined
 }
 
 
+// FNV-1a, 64 bits, over the points' coordinates and the triangles' point
+// indices as bytes, written as 16 hex digits
+static Foam::word fingerprintOf(const Foam::triSurface& tri)
+{
+    std::uint64_t h = 14695981039346656037ull;
+    const auto mix = [&h](const void* data, const std::size_t n)
+    {
+        const unsigned char* b = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            h = (h ^ b[i])*1099511628211ull;
+        }
+    };
+    for (const Foam::point& p : tri.points())
+    {
+        const double x[3] = {p.x(), p.y(), p.z()};
+        mix(x, sizeof x);
+    }
+    for (const Foam::labelledTri& f : tri)
+    {
+        const std::int64_t v[3] = {f[0], f[1], f[2]};
+        mix(v, sizeof v);
+    }
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+    return Foam::word(text);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::nagataRigidSurface::nagataRigidSurface
@@ -553,6 +584,7 @@ Foam::nagataRigidSurface::nagataRigidSurface
 {
     const auto started = std::chrono::steady_clock::now();
     const triSurface tri(readFile(file_, dict));
+    fingerprint_ = fingerprintOf(tri);
     ng_surface_info info;
     surface_ = build(tri, file_, config, dict, info);
     const scalar seconds = std::chrono::duration<scalar>

@@ -87,6 +87,9 @@ class nagataRigidSurface
         //- The built surface (owned)
         ng_surface* surface_;
 
+        //- 64-bit FNV-1a hash of the points and triangles read, in hex
+        word fingerprint_;
+
 
 public:
 
@@ -185,6 +188,13 @@ public:
         const fileName& file() const
         {
             return file_;
+        }
+
+        //- The hash of the geometry read (points and triangles, as the
+        //- file gives them): another file or a changed one differs
+        const word& fingerprint() const
+        {
+            return fingerprint_;
         }
 
         //- A length scale of the surface (mean edge length)

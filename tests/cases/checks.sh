@@ -511,6 +511,44 @@ check_tutorial_surfaces()
     return $ok
 }
 
+# A restart whose tool file changed: the state written at t = 3 carries the
+# tool's fingerprint (kept by decomposePar); a restart with the same file
+# says nothing, one with the plane moved by 1 um warns once, naming the
+# patch, the file and both fingerprints (before, it was silently accepted
+# with the old friction history)
+check_restart_other_tool()
+{
+    sed -i "s/DRAG/1e-3/" 0/D
+    foamDictionary -entry endTime -set 3 system/controlDict > /dev/null
+    foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || return 1
+    solidDisplacementFoam > log.first 2>&1 || { tail -n 20 log.first; return 1; }
+    local fp ok=0
+    fp=$(foamDictionary -entry boundaryField.bottom.contactSurfaceFingerprint -value 3/D 2> /dev/null)
+    [ "${#fp}" = 16 ] || { echo "FAIL: 3/D holds no 16-digit contactSurfaceFingerprint ('$fp')"; return 1; }
+    printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n' \
+        > system/decomposeParDict
+    decomposePar -time 3 > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; return 1; }
+    [ "$(foamDictionary -entry boundaryField.bottom.contactSurfaceFingerprint -value processor0/3/D 2> /dev/null)" = "$fp" ] \
+        || { echo "FAIL: decomposePar dropped the fingerprint"; ok=1; }
+    foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+    foamDictionary -entry endTime -set 4 system/controlDict > /dev/null
+    cp -r 3 3.saved
+    solidDisplacementFoam > log.same 2>&1 || { tail -n 20 log.same; return 1; }
+    ! grep -q 'computed against another surface' log.same || { echo "FAIL: warned with the same file"; ok=1; }
+    rm -rf 4 && rm -rf 3 && mv 3.saved 3
+    awk '$1 == "vertex" { $3 = $3 + 1e-6 } { print }' constant/triSurface/plane.stl > plane.moved
+    mv plane.moved constant/triSurface/plane.stl
+    solidDisplacementFoam > log.moved 2>&1 || { tail -n 20 log.moved; return 1; }
+    local n
+    n=$(grep -c 'computed against another surface' log.moved)
+    [ "$n" = 1 ] || { echo "FAIL: $n warnings with the moved plane, expected 1"; ok=1; }
+    grep -A3 'computed against another surface' log.moved | tr -s ' \n' ' ' | grep -q "patch bottom.*plane.stl.*$fp" \
+        || { echo "FAIL: the warning does not name the patch, the file and the old fingerprint $fp"; ok=1; }
+    [ "$ok" = 0 ] && echo "fingerprint $fp written and decomposed; same file: no warning; plane moved by 1 um: $(grep -m1 -A2 'computed against another surface' log.moved | tr -s ' \n' ' ' | cut -c1-200)"
+    return $ok
+}
+
 # The paper's 5.2 case against CalculiX: the tutorial's contactor and drive,
 # Nagata on the 2484-triangle tube, against ccx on the same nodes with the
 # same penalty (tests/reference/calculix/halfTube, node-to-surface) on a
