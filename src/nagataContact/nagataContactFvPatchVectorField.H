@@ -28,6 +28,7 @@ Usage
         pointNormals     | jet, angle, equal, area, max, fit or file    | no       | jet
         featureAngle     | crease angle [deg], in [0,180]               | no       | 60
         flipNormals      | reverse the side the gap is positive on      | no       | false
+        surfaceTransform | place the file: scale, rotation, translate   | no       | none
         penaltyScale     | k = penaltyScale (2mu+lambda)/h, > 0         | no       | 10
         penaltyFactor    | absolute k [Pa/m], > 0; overrides penaltyScale | no     | none
         frictionCoeff    | Coulomb coefficient mu, >= 0                 | no       | 0

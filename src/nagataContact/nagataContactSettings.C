@@ -69,6 +69,11 @@ void Foam::nagataContactSettings::read
 
     surfaceDict_ = dictionary(dict.name());
     nagataRigidSurface::writeConfig(surfaceDict_, surface, surfaceConfig);
+    if (dict.found("surfaceTransform"))
+    {
+        nagataRigidSurface::readPlacement(dict);    // checked now
+        surfaceDict_.add("surfaceTransform", dict.subDict("surfaceTransform"));
+    }
 }
 
 

@@ -13,9 +13,12 @@
 #include "mergePoints.H"
 #include "OSspecific.H"
 #include "HashSet.H"
+#include "OStringStream.H"
+#include "unitConversion.H"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 
@@ -76,6 +79,75 @@ ng_surface_config Foam::nagataRigidSurface::readConfig(const dictionary& dict)
 }
 
 
+Foam::nagataRigidSurface::placement Foam::nagataRigidSurface::readPlacement
+(
+    const dictionary& dict
+)
+{
+    placement p;
+    if (!dict.found("surfaceTransform"))
+    {
+        return p;
+    }
+    const dictionary& t = dict.subDict("surfaceTransform");
+    const wordList known({"scale", "rotation", "translate"});
+    for (const entry& e : t)
+    {
+        if (!known.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(t)
+                << "keyword surfaceTransform: unknown entry '" << e.keyword()
+                << "'; allowed: scale (a factor about the origin, first),"
+                << " rotation { axis (x y z); angle [deg]; origin (x y z); }"
+                << " and translate (x y z), applied in this order"
+                << nl << exit(FatalIOError);
+        }
+    }
+    p.scale = nagataKeywords::readScalar(t, "scale", 1, 0, GREAT, true);
+    if (t.found("rotation"))
+    {
+        const dictionary& r = t.subDict("rotation");
+        vector axis(r.get<vector>("axis"));
+        const scalar angle = r.get<scalar>("angle");
+        if (!(mag(axis) > 0) || !std::isfinite(angle))
+        {
+            FatalIOErrorInFunction(r)
+                << "keyword surfaceTransform.rotation: axis " << axis
+                << " and angle " << angle << " must be a non-zero vector and"
+                << " a finite angle in degrees" << nl << exit(FatalIOError);
+        }
+        axis /= mag(axis);
+        // Rodrigues: R = cos I + sin [axis]x + (1 - cos) axis axis
+        const scalar a = degToRad(angle), c = std::cos(a), s = std::sin(a);
+        const tensor cross
+        (
+            0, -axis.z(), axis.y(),
+            axis.z(), 0, -axis.x(),
+            -axis.y(), axis.x(), 0
+        );
+        p.R = c*tensor::I + s*cross + (1 - c)*(axis*axis);
+        p.origin = r.getOrDefault<point>("origin", Zero);
+    }
+    p.translate = t.getOrDefault<vector>("translate", Zero);
+    return p;
+}
+
+
+Foam::pointField Foam::nagataRigidSurface::placed
+(
+    const pointField& points,
+    const placement& p
+)
+{
+    pointField out(points.size());
+    forAll(points, i)
+    {
+        out[i] = (p.R & (p.scale*points[i] - p.origin)) + p.origin + p.translate;
+    }
+    return out;
+}
+
+
 void Foam::nagataRigidSurface::writeConfig
 (
     dictionary& dict,
@@ -105,11 +177,22 @@ const Foam::nagataRigidSurface& Foam::nagataRigidSurface::New
     fileName path(name);
     path.clean();
     path.replaceAll("/", ":");
+    // and by the placement
+    const placement p(readPlacement(dict));
+    OStringStream place;
+    place.precision(17);
+    place << p.scale << p.R << p.origin << p.translate;
+    std::string text(place.str());
+    for (char& ch : text)
+    {
+        ch = (ch == ' ' || ch == '(' || ch == ')') ? '_' : ch;
+    }
     const word key
     (
         "nagataRigidSurface:" + path
       + ":" + Foam::name(int(cfg.model)) + Foam::name(int(cfg.normals))
       + ":" + Foam::name(cfg.feature_angle) + ":" + Foam::name(cfg.flip_normals)
+      + ":" + text
     );
     if (runTime.foundObject<nagataRigidSurface>(key))
     {
@@ -424,12 +507,14 @@ ng_surface* Foam::nagataRigidSurface::build
 )
 {
     const pointField& pts = tri.points();
+    const placement place(readPlacement(dict));
+    const pointField placedPts(placed(pts, place));
     List<double> coords(3*pts.size());
     forAll(pts, i)
     {
         for (direction c = 0; c < 3; ++c)
         {
-            coords[3*i + c] = pts[i][c];
+            coords[3*i + c] = placedPts[i][c];
         }
     }
     List<ng_index> tris(3*tri.size());
@@ -446,7 +531,19 @@ ng_surface* Foam::nagataRigidSurface::build
     in.points = coords.cdata();
     in.n_triangles = size_t(tri.size());
     in.triangles = tris.cdata();
-    const List<double> normalCoords(fileNormalCoords(tri, file, config, dict));
+    List<double> normalCoords(fileNormalCoords(tri, file, config, dict));
+    for (label i = 0; 3*i < normalCoords.size(); ++i)
+    {
+        const vector n
+        (
+            place.R
+          & vector(normalCoords[3*i], normalCoords[3*i + 1], normalCoords[3*i + 2])
+        );
+        for (direction c = 0; c < 3; ++c)
+        {
+            normalCoords[3*i + c] = n[c];
+        }
+    }
     in.point_normals = normalCoords.empty() ? nullptr : normalCoords.cdata();
 
     ng_surface_config cfg = config;
@@ -584,7 +681,11 @@ Foam::nagataRigidSurface::nagataRigidSurface
 {
     const auto started = std::chrono::steady_clock::now();
     const triSurface tri(readFile(file_, dict));
-    fingerprint_ = fingerprintOf(tri);
+    // of the tool as placed: moving it is changing it
+    fingerprint_ = fingerprintOf
+    (
+        triSurface(tri, tri.patches(), placed(tri.points(), readPlacement(dict)))
+    );
     ng_surface_info info;
     surface_ = build(tri, file_, config, dict, info);
     const scalar seconds = std::chrono::duration<scalar>

@@ -26,7 +26,14 @@ Usage
         pointNormals | jet, angle, equal, area, max, fit or file | no       | jet
         featureAngle | crease angle [deg], in [0,180]            | no       | 60
         flipNormals  | reverse the side the gap is positive on   | no       | false
+        surfaceTransform | placement of the file (below)         | no       | none
     \endtable
+
+    surfaceTransform { scale s; rotation { axis a; angle deg; origin o; }
+    translate t; }, every entry optional: the file's points become
+    R (s x - o) + o + t once, as read (R the right-handed turn by angle
+    degrees about a), and its normals (pointNormals file) R n.  The
+    fingerprint a restart checks is of the placed tool.
 
 Note
     surfaceModel: arc (the default), cubic Bezier triangles whose edges
@@ -121,6 +128,22 @@ public:
         //- The build settings from dict (keywords above), checked
         static ng_surface_config readConfig(const dictionary& dict);
 
+        //- The placement of the file's geometry, surfaceTransform:
+        //- x' = R (scale x - origin) + origin + translate
+        struct placement
+        {
+            scalar scale = 1;
+            tensor R = tensor::I;
+            point origin = Zero;
+            vector translate = Zero;
+        };
+
+        //- dict's surfaceTransform (identity without it), checked
+        static placement readPlacement(const dictionary& dict);
+
+        //- points placed by p
+        static pointField placed(const pointField& points, const placement& p);
+
         //- The surfaceModel and pointNormals words
         static const Enum<ng_surface_model> surfaceModelNames;
         static const Enum<ng_normal_weighting> pointNormalsNames;
@@ -157,7 +180,9 @@ public:
             const dictionary& dict
         );
 
-        //- Build the core's surface from tri (read from file): triangles
+        //- Build the core's surface from tri (read from file), placed by
+        //- dict's surfaceTransform (points, and the file's normals turned
+        //- by its rotation): triangles
         //- oriented against their neighbours are flipped with a warning;
         //- any other defect stops with a FatalIOError naming the file, the
         //- defect and the item (index and position)

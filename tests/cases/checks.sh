@@ -929,6 +929,77 @@ check_bad_surface()
     return $ok
 }
 
+# surfaceTransform places the tool file: the compressed tube's 13-facet tool
+# written in mm, turned by -30 degrees about z through (20, 10) mm and moved
+# by (-5, 3) mm (STL, and OBJ with its exact normals turned likewise), placed
+# back by { scale 0.001; rotation { axis (0 0 1); angle 30; origin (0.02
+# 0.01 0); } translate (0.005 -0.003 0); } gives the force of the tool
+# written in place (1e-8 relative: the points differ in round-off); a
+# negative scale and an unknown entry stop naming the keyword.
+check_surface_transform()
+{
+    tube_tool_case || return 1
+    # x_file = (R^T (x - o - t) + o)/s, R the +30 degree turn about z
+    local inverse='BEGIN { pi = atan2(0, -1); c = cos(pi/6); s = sin(pi/6); ox = 0.02; oy = 0.01; tx = 0.005; ty = -0.003 }
+        function px(x, y) { x -= ox + tx; y -= oy + ty; return (c*x + s*y + ox)*1000 }
+        function py(x, y) { x -= ox + tx; y -= oy + ty; return (-s*x + c*y + oy)*1000 }
+        function nx(x, y) { return c*x + s*y }
+        function ny(x, y) { return -s*x + c*y }'
+    awk "$inverse"' $1 == "vertex" { printf "      vertex %.17g %.17g %.17g\n", px($2, $3), py($2, $3), $4*1000; next }
+        $1 == "facet" { printf "  facet normal %.17g %.17g %.17g\n", nx($3, $4), ny($3, $4), $5; next } { print }' good.stl > moved.stl
+    mesh_of_stl good.stl > mesh.txt
+    awk 'NR == 1 { np = $1; next } NR <= np + 1 { r = sqrt($1^2 + $2^2)
+            printf "v %.17g %.17g %.17g\n", $1, $2, $3; n[NR - 1] = sprintf("vn %.17g %.17g 0", $1/r, $2/r); next }
+         NR == np + 2 { for (i = 1; i <= np; i++) print n[i] }
+         { printf "f %d//%d %d//%d %d//%d\n", $1, $1, $2, $2, $3, $3 }' mesh.txt > good.obj
+    awk "$inverse"' $1 == "v" { printf "v %.17g %.17g %.17g\n", px($2, $3), py($2, $3), $4*1000; next }
+        $1 == "vn" { printf "vn %.17g %.17g %.17g\n", nx($2, $3), ny($2, $3), $4; next } { print }' good.obj > moved.obj
+    local place='{ scale 0.001; rotation { axis (0 0 1); angle 30; origin (0.02 0.01 0); } translate (0.005 -0.003 0); }'
+    local ok=0
+    # run name file normals [transform]: the force of the last step
+    run()
+    {
+        cp "$2" "constant/triSurface/${2%.*}Tool.${2##*.}"
+        foamDictionary -entry boundaryField.outer.surface -set "${2%.*}Tool.${2##*.}" 0/D > /dev/null
+        foamDictionary -entry boundaryField.outer.pointNormals -set "$3" 0/D > /dev/null
+        foamDictionary -entry boundaryField.outer.surfaceTransform -remove 0/D > /dev/null 2>&1
+        [ -n "$4" ] && foamDictionary -entry boundaryField.outer.surfaceTransform -set "$4" 0/D > /dev/null
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$1 2>&1
+    }
+    run good good.stl jet || { tail -n 20 log.good; return 1; }
+    tail -n 1 postProcessing/contact/0/outer.dat > force.good
+    run moved moved.stl jet "$place" || { tail -n 20 log.moved; return 1; }
+    tail -n 1 postProcessing/contact/0/outer.dat > force.moved
+    run goodObj good.obj file || { tail -n 20 log.goodObj; return 1; }
+    tail -n 1 postProcessing/contact/0/outer.dat > force.goodObj
+    run movedObj moved.obj file "$place" || { tail -n 20 log.movedObj; return 1; }
+    tail -n 1 postProcessing/contact/0/outer.dat > force.movedObj
+    local a b
+    for a in moved goodObj movedObj
+    do
+        paste -d' ' force.good force.$a | awk -v name=$a '{ h = NF/2
+                d = sqrt(($2 - $(h + 2))^2 + ($3 - $(h + 3))^2); F = sqrt($2^2 + $3^2)
+                printf "%s: force %.10g N, the tool in place %.10g N (%.1e relative)\n", name, sqrt($(h + 2)^2 + $(h + 3)^2), F, d/F
+                exit !(F > 1 && d <= 1e-8*F) }' || ok=1
+    done
+    run badScale moved.stl jet '{ scale -1; }'
+    expect_fatal log.badScale $? badScale "keyword scale" "-1" || ok=1
+    run badEntry moved.stl jet '{ shift (1 0 0); }'
+    expect_fatal log.badEntry $? badEntry "surfaceTransform: unknown entry 'shift'" "translate" || ok=1
+    # nagataShape's own placement: the cylinder's first point (R, 0, 0) and
+    # its normal, turned by 30 degrees about z and moved by 10 mm along x
+    nagataShape cylinder 4 1 0.05 0 90 0.001 -rotate 0 0 1 30 -translate 0.01 0 0 > shape.obj \
+        || { echo "FAIL: nagataShape -rotate -translate"; ok=1; }
+    awk '$1 == "v" && !v { v = 1; x = $2; y = $3; z = $4 } $1 == "vn" && !n { n = 1; a = $2; b = $3; c = $4 }
+        END { pi = atan2(0, -1); ex = 0.05*cos(pi/6) + 0.01; ey = 0.05*sin(pi/6)
+              d = sqrt((x - ex)^2 + (y - ey)^2 + z^2) + sqrt((a - cos(pi/6))^2 + (b - sin(pi/6))^2 + c^2)
+              printf "nagataShape -rotate 0 0 1 30 -translate 0.01 0 0: first point (%.6g %.6g %.6g), normal (%.6g %.6g %.6g), off by %.1e\n", x, y, z, a, b, c, d
+              exit !(d < 1e-15) }' shape.obj || ok=1
+    [ "$ok" = 0 ] && echo "a tool in mm, turned and moved, placed back by surfaceTransform: the force of the tool in place (STL, and OBJ with its normals); bad entries stop naming them; nagataShape -rotate -translate place its points and normals"
+    return $ok
+}
+
 # pointNormals file: the compressed tube's 13-facet tool written as OBJ with
 # its exact normals (vn) and as ASCII VTK (NORMALS) gives the same force from
 # both, and from jet normals (exact on this strip); the normals' errors name
