@@ -637,7 +637,8 @@ Foam::triSurface Foam::nagataRigidSurface::refined
 
 
 // FNV-1a, 64 bits, over the points' coordinates and the triangles' point
-// indices as bytes, written as 16 hex digits
+// indices as bytes, written as "fnv" and 16 hex digits (a word: a leading
+// digit would read back as a number)
 static Foam::word fingerprintOf(const Foam::triSurface& tri)
 {
     std::uint64_t h = 14695981039346656037ull;
@@ -659,8 +660,8 @@ static Foam::word fingerprintOf(const Foam::triSurface& tri)
         const std::int64_t v[3] = {f[0], f[1], f[2]};
         mix(v, sizeof v);
     }
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+    char text[20];
+    std::snprintf(text, sizeof text, "fnv%016llx", static_cast<unsigned long long>(h));
     return Foam::word(text);
 }
 

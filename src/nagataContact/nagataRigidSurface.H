@@ -94,7 +94,8 @@ class nagataRigidSurface
         //- The built surface (owned)
         ng_surface* surface_;
 
-        //- 64-bit FNV-1a hash of the points and triangles read, in hex
+        //- 64-bit FNV-1a hash of the points and triangles read: "fnv" and
+        //- 16 hex digits
         word fingerprint_;
 
 

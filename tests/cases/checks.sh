@@ -525,7 +525,10 @@ check_restart_other_tool()
     solidDisplacementFoam > log.first 2>&1 || { tail -n 20 log.first; return 1; }
     local fp ok=0
     fp=$(foamDictionary -entry boundaryField.bottom.contactSurfaceFingerprint -value 3/D 2> /dev/null)
-    [ "${#fp}" = 16 ] || { echo "FAIL: 3/D holds no 16-digit contactSurfaceFingerprint ('$fp')"; return 1; }
+    case "$fp" in
+        fnv[0-9a-f][0-9a-f][0-9a-f][0-9a-f]*) [ "${#fp}" = 19 ] ;;
+        *) false ;;
+    esac || { echo "FAIL: 3/D holds no contactSurfaceFingerprint fnv<16 hex digits> ('$fp')"; return 1; }
     printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n' \
         > system/decomposeParDict
     decomposePar -time 3 > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; return 1; }
