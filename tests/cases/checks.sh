@@ -552,6 +552,41 @@ check_restart_other_tool()
     return $ok
 }
 
+# Scotch, OpenFOAM's default method: decomposePar with method scotch splits
+# the metisDecompose case's 144 cells into two non-empty halves (Debian's
+# dummy library stops with "Attempted to use <scotch> without the
+# scotchDecomp library loaded"), and a contact run on 2 ranks decomposed by
+# scotch gives the serial force (1e-7 relative)
+check_scotch_decompose()
+{
+    sed -i 's/^method .*/method          scotch;/' system/decomposeParDict
+    blockMesh > log.blockMesh 2>&1 || { echo "blockMesh failed"; return 1; }
+    decomposePar > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; return 1; }
+    grep -q 'decompositionMethod scotch' log.decomposePar || { echo "FAIL: no scotch in log.decomposePar"; return 1; }
+    local c0 c1
+    c0=$(grep -A1 '^Processor 0' log.decomposePar | sed -n 's/.*Number of cells = //p')
+    c1=$(grep -A1 '^Processor 1' log.decomposePar | sed -n 's/.*Number of cells = //p')
+    [ "$((c0 + c1))" = 144 ] && [ "$c0" -gt 0 ] && [ "$c1" -gt 0 ] \
+        || { echo "FAIL: scotch split 144 cells as $c0 + $c1"; return 1; }
+    mkdir contact && cp -r "$top/tests/cases/frictionSliding/"* contact/ && cd contact || return 1
+    sed -i "s/DRAG/1e-3/" 0/D
+    foamDictionary -entry endTime -set 2 system/controlDict > /dev/null
+    printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod scotch;\n' \
+        > system/decomposeParDict
+    blockMesh > log.blockMesh 2>&1 || return 1
+    solidDisplacementFoam > log.serial 2>&1 || { tail -n 20 log.serial; return 1; }
+    tail -n 1 postProcessing/contact/0/bottom.dat > force.serial
+    rm -rf postProcessing 1 2
+    decomposePar > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; return 1; }
+    mpirun -np 2 solidDisplacementFoam -parallel > log.parallel 2>&1 || { tail -n 20 log.parallel; return 1; }
+    tail -n 1 postProcessing/contact/0/bottom.dat > force.parallel
+    cd ..
+    paste -d' ' contact/force.serial contact/force.parallel | awk -v c0=$c0 -v c1=$c1 '{ h = NF/2
+            d = sqrt(($2 - $(h + 2))^2 + ($3 - $(h + 3))^2 + ($4 - $(h + 4))^2); F = sqrt($2^2 + $3^2 + $4^2)
+            printf "scotch split 144 cells as %d + %d; a contact run on 2 ranks (scotch): force %.10g N, serial %.10g N (%.1e relative)\n", c0, c1, sqrt($(h + 2)^2 + $(h + 3)^2 + $(h + 4)^2), F, d/F
+            exit !(F > 0.1 && d <= 1e-7*F) }'
+}
+
 # The paper's 5.2 case against CalculiX: the tutorial's contactor and drive,
 # Nagata on the 2484-triangle tube, against ccx on the same nodes with the
 # same penalty (tests/reference/calculix/halfTube, node-to-surface) on a
