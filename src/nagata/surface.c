@@ -522,6 +522,8 @@ static void compute_info(ng_surface *s)
     double diag[3];
     ng_sub(hi, lo, diag);
     info->bbox_diagonal = ng_norm(diag);
+    memcpy(info->bbox_lo, lo, sizeof lo);
+    memcpy(info->bbox_hi, hi, sizeof hi);
 
     double sum = 0;
     size_t count = 0;

@@ -571,6 +571,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     if (!surfaceChecked_)
     {
         checkSurfaceFingerprint();
+        checkTwoDimensionalTool();
     }
     const nagataSolverFields::formulation form = nagataSolverFields::check(*this);
     const nagataStiffness s(nagataSolverFields::stiffness(patch(), settings_, form));
@@ -772,6 +773,90 @@ void Foam::nagataContactFvPatchVectorField::checkSurfaceFingerprint()
     }
     state_.surfaceFingerprint = now;
     surfaceChecked_ = true;
+}
+
+
+// A 2D case sees the tool's section at the slab: a tool that is not a
+// profile along the empty direction (turned in the plane, a 3D part) gives
+// a section that depends on where the slab is, and one that misses the
+// slab gives no force at all (before: silently Fn = 0, or Ft/Fn 0.85 at
+// mu 0.3 from a tool turned upright).  Extruded: every triangle's corner
+// normals normal to e (within 0.1), or all along it (an end cap).
+void Foam::nagataContactFvPatchVectorField::checkTwoDimensionalTool()
+{
+    const polyMesh& mesh = patch().boundaryMesh().mesh();
+    if (mesh.nSolutionD() != 2)
+    {
+        return;
+    }
+    direction d = 0;
+    for (direction k = 0; k < 3; ++k)
+    {
+        d = mesh.solutionD()[k] < 0 ? k : d;
+    }
+    vector e(Zero);
+    e[d] = 1;
+    const nagataRigidSurface& surf = surface();
+    const ng_surface* s = surf.surface();
+    label across = 0;
+    for (size_t t = 0; t < ng_surface_n_triangles(s); ++t)
+    {
+        label along = 0, tilted = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+            double n[3];
+            ng_surface_corner_normal(s, ng_index(t), k, n);
+            const scalar c = mag(n[d]);
+            along += c > 0.99;
+            tilted += c > 0.1;
+        }
+        across += (tilted > 0 && along < 3);
+    }
+    const word axis(word("xyz").substr(d, 1));
+    if (across > 0)
+    {
+        WarningInFunction
+            << "patch " << patch().name() << ": the mesh is 2D (empty"
+            << " direction " << axis << "), but " << across << " of the "
+            << ng_surface_n_triangles(s) << " triangles of the surface "
+            << surf.file() << " lean out of the plane normal to " << axis
+            << " (corner normals with |n." << axis << "| > 0.1): the faces"
+            << " meet the section of the tool at the slab, which depends on"
+            << " where the slab is. A 2D tool is a profile extruded along "
+            << axis << " (surfaceTransform can turn one)" << endl;
+    }
+    // the tool's extent along e where it stands now, against the slab's
+    const ng_surface_info* info = ng_surface_get_info(s);
+    const septernion motion = toolTransformation();
+    scalar lo = GREAT, hi = -GREAT;
+    for (label corner = 0; corner < 8; ++corner)
+    {
+        const point c
+        (
+            corner & 1 ? info->bbox_hi[0] : info->bbox_lo[0],
+            corner & 2 ? info->bbox_hi[1] : info->bbox_lo[1],
+            corner & 4 ? info->bbox_hi[2] : info->bbox_lo[2]
+        );
+        const scalar z = motion.transformPoint(c)[d];
+        lo = min(lo, z);
+        hi = max(hi, z);
+    }
+    const boundBox& slab = mesh.bounds();
+    const scalar tol = 1e-9*max(mag(slab.span()), SMALL);
+    if (lo > slab.min()[d] + tol || hi < slab.max()[d] - tol)
+    {
+        const scalar mid = 0.5*(slab.min()[d] + slab.max()[d]);
+        WarningInFunction
+            << "patch " << patch().name() << ": the mesh is 2D (empty"
+            << " direction " << axis << ", the slab from " << slab.min()[d]
+            << " to " << slab.max()[d] << "), but the surface " << surf.file()
+            << " spans " << axis << " from " << lo << " to " << hi
+            << (lo > mid || hi < mid
+                ? ": it misses the slab's faces, and no face can touch it"
+                  " (zero force)"
+                : ": points of the slab beyond it see no tool")
+            << ". Extrude the tool across the slab" << endl;
+    }
 }
 
 

@@ -318,6 +318,10 @@ private:
         //- against another surface (its fingerprint), then take this one's
         void checkSurfaceFingerprint();
 
+        //- A run's first iteration of a 2D case: warn when the tool is no
+        //- profile along the empty direction, or does not span the slab
+        void checkTwoDimensionalTool();
+
         //- Warn once when the tool's normals seem to face away
         void warnInvertedNormals(const scalarField& gap, const scalarField& h);
 

@@ -1038,6 +1038,44 @@ check_surface_transform()
     return $ok
 }
 
+# A 2D case's tool checked at the first iteration: the tube's strip as it
+# is says nothing; one above the slab (z from 2 to 3 mm, the slab 0 to 1 mm)
+# warns that it misses the slab (and gives zero force, as before, but no
+# longer silently); one from 0.4 mm up warns that points beyond it see no
+# tool; the strip turned upright (90 degrees about x) warns that its
+# triangles lean out of the plane.
+check_two_dimensional_tool()
+{
+    tube_tool_case || return 1
+    local ok=0
+    # run name file [transform]
+    run()
+    {
+        cp "$2" constant/triSurface/rigidTube.stl
+        foamDictionary -entry boundaryField.outer.surfaceTransform -remove 0/D > /dev/null 2>&1
+        [ -n "$3" ] && foamDictionary -entry boundaryField.outer.surfaceTransform -set "$3" 0/D > /dev/null
+        rm -rf 1 postProcessing
+        solidDisplacementFoam > log.$1 2>&1 || { echo "FAIL: $1: the solver failed"; tail -n 8 log.$1; ok=1; }
+    }
+    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=0.002 -v z1=0.003 > above.stl
+    awk -f makeTubeSurface -v R=0.064 -v n=13 -v th0=-4 -v th1=94 -v z0=0.0004 -v z1=0.002 > partial.stl
+    run good good.stl
+    ! grep -q 'the mesh is 2D' log.good || { echo "FAIL: the good strip warned"; grep -A3 'the mesh is 2D' log.good; ok=1; }
+    run above above.stl
+    grep -A4 'the mesh is 2D' log.above | tr -s ' \n' ' ' | grep -q 'spans z from 0.002 to 0.003.*misses the slab' \
+        || { echo "FAIL: no 'misses the slab' warning for the strip above the slab"; ok=1; }
+    awk '!/^#/ { f = $2^2 + $3^2 } END { exit !(f == 0) }' postProcessing/contact/0/outer.dat \
+        || { echo "FAIL: the strip above the slab gave a force"; ok=1; }
+    run partial partial.stl
+    grep -A4 'the mesh is 2D' log.partial | tr -s ' \n' ' ' | grep -q 'beyond it see no tool' \
+        || { echo "FAIL: no warning for the strip from 0.4 mm"; ok=1; }
+    run upright good.stl '{ rotation { axis (1 0 0); angle 90; origin (0 0 0.0005); } }'
+    grep -A6 'the mesh is 2D' log.upright | tr -s ' \n' ' ' | grep -q 'triangles of the surface.*lean out of the plane normal to z' \
+        || { echo "FAIL: no warning for the upright strip"; ok=1; }
+    [ "$ok" = 0 ] && echo "2D tool checks: good strip silent; above the slab: $(grep -A3 'the mesh is 2D' log.above | tr -s ' \n' ' ' | cut -c1-150)...; partial and upright strips warned"
+    return $ok
+}
+
 # pointNormals file: the compressed tube's 13-facet tool written as OBJ with
 # its exact normals (vn) and as ASCII VTK (NORMALS) gives the same force from
 # both, and from jet normals (exact on this strip); the normals' errors name

@@ -144,6 +144,7 @@ typedef struct ng_surface_info
     size_t n_guarded_edges;          /* edges whose coefficient the guard limited */
     double mean_edge_length;
     double bbox_diagonal;
+    double bbox_lo[3], bbox_hi[3];   /* the points' box */
     double extrusion[3];             /* arc model: the unit direction the surface
                                         is extruded along, or 0 (extrusion_tol) */
     size_t n_extruded_triangles;     /* its triangles with a swept-arc patch */
