@@ -593,7 +593,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     }
     const scalarField gapPrev(state_.gap);
     state_.gap = gap;
-    warnInvertedNormals(gap, s.h);
+    warnStartingSide(gap, m, s.h);
     state_.active.update
     (
         gap, s.h, settings_.releaseTolerance, settings_.releaseIterations
@@ -669,35 +669,102 @@ Foam::scalar Foam::nagataContactFvPatchVectorField::searchRadius()
 }
 
 
-// Normals facing away from the body make most points that read as
-// penetrating do so by more than a cell size: say so, once
-void Foam::nagataContactFvPatchVectorField::warnInvertedNormals
+// Where faces start against the tool, from the tool's normal m at each
+// face's foot and the face's own outward normal nf.  Facing the tool from
+// its front, m.nf < 0.  m.nf > 0 means the face sees the tool's back:
+// - most faces within a cell of the surface do (touching or just in): the
+//   tool's normals face away from the body, and flipNormals is the cure
+//   (untold, a tool just touching gave zero force: penetration read as a
+//   gap); on an open surface, a sheet seen from behind;
+// - faces more than a cell deep do: the tool starts past its middle, and
+//   the contact would push them out through its far side (a block's top
+//   wrapped over a cylinder), which flipping does not cure;
+// - faces more than a cell deep on the front side are a deep start, whose
+//   first step carries the penalty times that depth.
+// (The old test, most penetrating faces deeper than a cell, said flip
+// normals for all of them.)
+void Foam::nagataContactFvPatchVectorField::warnStartingSide
 (
     const scalarField& gap,
+    const vectorField& toolNormal,
     const scalarField& h
 )
 {
-    if (!step_.warned)
+    if (step_.warned)
     {
-        step_.warned = true;
-        label penetrating = 0, deep = 0;
-        forAll(gap, i)
+        return;
+    }
+    step_.warned = true;
+    const vectorField nf(patch().nf());
+    const scalar radius = searchRadius();
+    label near = 0, nearBack = 0, deepBack = 0, deepFront = 0;
+    scalar deepest = 0;
+    forAll(gap, i)
+    {
+        if (!(gap[i] < radius))
         {
-            penetrating += gap[i] < 0;
-            deep += gap[i] < -h[i];
+            continue;   // no surface within the search radius
         }
-        reduce(penetrating, sumOp<label>());
-        reduce(deep, sumOp<label>());
-        if (deep > 0 && 2*deep > penetrating)
+        const scalar c = toolNormal[i] & nf[i];
+        if (mag(gap[i]) < h[i])
         {
-            WarningInFunction
-                << deep << " of the " << penetrating << " faces of patch "
-                << patch().name() << " that start behind the surface "
-                << settings_.surface
-                << " are more than a cell size deep: its normals probably"
-                << " face away from the body; if so, set flipNormals true"
-                << endl;
+            ++near;
+            nearBack += c > 0.5;
         }
+        else if (gap[i] < -h[i])
+        {
+            deepBack += c > 0;
+            deepFront += c <= 0;
+            deepest = max(deepest, -gap[i]);
+        }
+    }
+    reduce(near, sumOp<label>());
+    reduce(nearBack, sumOp<label>());
+    reduce(deepBack, sumOp<label>());
+    reduce(deepFront, sumOp<label>());
+    reduce(deepest, maxOp<scalar>());
+    const nagataRigidSurface& surf = surface();
+    const size_t openEdges = ng_surface_get_info(surf.surface())->n_boundary_edges;
+    const bool startOfRun = step_.timeIndex == db().time().startTimeIndex() + 1;
+    if (nearBack > 0 && 2*nearBack > near)
+    {
+        OStringStream sheet;
+        if (openEdges > 0)
+        {
+            sheet
+                << ". (The surface is open, with " << label(openEdges)
+                << " open edges: a sheet is one-sided, and faces behind it"
+                << " count as penetrating; the body must meet it from the side"
+                << " its normals face)";
+        }
+        WarningInFunction
+            << "patch " << patch().name() << ": " << nearBack << " of the "
+            << near << " faces within a cell of the surface " << surf.file()
+            << " see its back (the surface's normal at their foot points out"
+            << " of the body, as the face's own does): its normals face away"
+            << " from the body, and contact reads as a gap. Set flipNormals "
+            << (settings_.surfaceConfig.flip_normals ? "false" : "true")
+            << sheet.str().c_str() << endl;
+    }
+    else if (deepBack > 0 && startOfRun)
+    {
+        WarningInFunction
+            << "patch " << patch().name() << ": " << deepBack << " faces start"
+            << " more than a cell deep inside the surface " << surf.file()
+            << " (up to " << deepest << "), nearer its far side than the side"
+            << " they came in by: the tool starts past its middle, and the"
+            << " contact pushes them out through its far side. Start the tool"
+            << " outside the body and move it in (surfaceMotion), or take a"
+            << " smaller first step; flipNormals does not help" << endl;
+    }
+    else if (deepFront > 0 && startOfRun)
+    {
+        WarningInFunction
+            << "patch " << patch().name() << ": " << deepFront << " faces start"
+            << " more than a cell deep behind the surface " << surf.file()
+            << " (up to " << deepest << "): the first step's traction is the"
+            << " penalty times that depth. If that is not meant, start the tool"
+            << " nearer and move it in (surfaceMotion)" << endl;
     }
 }
 

@@ -322,8 +322,14 @@ private:
         //- profile along the empty direction, or does not span the slab
         void checkTwoDimensionalTool();
 
-        //- Warn once when the tool's normals seem to face away
-        void warnInvertedNormals(const scalarField& gap, const scalarField& h);
+        //- Warn once per step when faces start on the tool's back (its
+        //- normals facing away) or deeper than a cell, saying which
+        void warnStartingSide
+        (
+            const scalarField& gap,
+            const vectorField& toolNormal,
+            const scalarField& h
+        );
 
         //- The summary's contact figures of this iteration
         void record

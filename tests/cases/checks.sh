@@ -781,7 +781,7 @@ check_bad_input()
     solidDisplacementFoam > log.flipped 2>&1
     if grep -q "set flipNormals true" log.flipped
     then
-        echo "inverted normals: $(grep -m1 'more than a cell size deep' log.flipped | sed 's/^ *//')"
+        echo "inverted normals: $(grep -m1 'see its back' log.flipped | sed 's/^ *//')"
     else
         echo "FAIL: no flipNormals warning for inverted normals"
         ok=1
@@ -1073,6 +1073,66 @@ check_two_dimensional_tool()
     grep -A6 'the mesh is 2D' log.upright | tr -s ' \n' ' ' | grep -q 'triangles of the surface.*lean out of the plane normal to z' \
         || { echo "FAIL: no warning for the upright strip"; ok=1; }
     [ "$ok" = 0 ] && echo "2D tool checks: good strip silent; above the slab: $(grep -A3 'the mesh is 2D' log.above | tr -s ' \n' ' ' | cut -c1-150)...; partial and upright strips warned"
+    return $ok
+}
+
+# Where faces start against the tool, told apart at the first iteration
+# (the old warning said "set flipNormals true" for every deep start):
+# - partialContact as it is (0.1 mm in, normals right): nothing;
+# - its indenter's normals inverted: "see its back ... Set flipNormals true";
+# - the friction block on its plane, touching, the plane's normals inverted:
+#   the same warning (before: silent, zero force, and the block pushed
+#   through the plane used all 20000 outer iterations of each step);
+# - a full 5 mm cylinder whose centre is 1 mm inside the block: "starts past
+#   its middle", and no flipNormals advice;
+# - the plane moved 2 cells up into the block: "start more than a cell deep
+#   behind", the penalty times the depth, and no flipNormals advice.
+check_starting_side()
+{
+    local ok=0
+    # case name from: a copy of tests/cases/<from>
+    fresh() { rm -rf "$1" && cp -r "$top/tests/cases/$2" "$1" && cd "$1" && mkdir -p constant/triSurface; }
+    solve() { blockMesh > log.blockMesh 2>&1 && solidDisplacementFoam > log.solver 2>&1 || { echo "FAIL: $PWD: the solver failed"; tail -n 5 log.solver; ok=1; }; }
+    fresh right partialContact && make_indenter && solve
+    ! grep -q 'see its back\|past its middle\|more than a cell deep' log.solver || { echo "FAIL: partialContact warned"; ok=1; }
+    cd ..
+    fresh inverted partialContact && make_indenter
+    foamDictionary -entry boundaryField.top.flipNormals -set false 0/D > /dev/null
+    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
+    solve
+    grep -A4 'see its back' log.solver | tr -s ' \n' ' ' | grep -q 'Set flipNormals true' \
+        || { echo "FAIL: inverted indenter: no 'see its back ... Set flipNormals true'"; ok=1; }
+    cd ..
+    fresh plane frictionSliding
+    sed -i "s/DRAG/0/" 0/D
+    foamDictionary -entry boundaryField.bottom.flipNormals -set true 0/D > /dev/null
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
+    solve
+    grep -A6 'see its back' log.solver | tr -s ' \n' ' ' | grep -q 'Set flipNormals false.*open, with 4 open edges' \
+        || { echo "FAIL: inverted plane: no 'see its back ... Set flipNormals false' naming its open edges"; ok=1; }
+    cd ..
+    fresh deep partialContact
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.005 -v cx=0 -v cy=-0.001 \
+        -v n=72 -v th0=0 -v th1=360 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
+    solve
+    grep -A5 'past its middle' log.solver | tr -s ' \n' ' ' | grep -q 'faces start more than a cell deep inside the surface' \
+        || { echo "FAIL: the cylinder past the block's top: no 'past its middle' warning"; ok=1; }
+    ! grep -q 'Set flipNormals' log.solver || { echo "FAIL: the deep cylinder was told to flip normals"; ok=1; }
+    cd ..
+    fresh raised frictionSliding
+    sed -i "s/DRAG/0/" 0/D
+    awk '$1 == "vertex" { $3 = $3 + 0.002 } { print }' constant/triSurface/plane.stl > plane.raised
+    mv plane.raised constant/triSurface/plane.stl
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
+    solve
+    grep -A4 'more than a cell deep behind' log.solver | tr -s ' \n' ' ' | grep -q 'penalty times that depth' \
+        || { echo "FAIL: the raised plane: no 'more than a cell deep behind' warning"; ok=1; }
+    ! grep -q 'Set flipNormals' log.solver || { echo "FAIL: the raised plane was told to flip normals"; ok=1; }
+    cd ..
+    [ "$ok" = 0 ] && echo "right: silent; inverted indenter and plane: $(grep -m1 -A1 'see its back' plane/log.solver | tr -s ' \n' ' ' | cut -c1-120)...; deep cylinder: past its middle; raised plane: deep behind"
     return $ok
 }
 
