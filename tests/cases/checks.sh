@@ -779,7 +779,7 @@ check_bad_input()
     foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
     blockMesh > log.blockMesh 2>&1
     solidDisplacementFoam > log.flipped 2>&1
-    if grep -q "set flipNormals true" log.flipped
+    if tr -s ' \n' ' ' < log.flipped | grep -q "see its back.*Set flipNormals true"
     then
         echo "inverted normals: $(grep -m1 'see its back' log.flipped | sed 's/^ *//')"
     else
