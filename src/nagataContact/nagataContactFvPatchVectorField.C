@@ -40,6 +40,7 @@ void Foam::nagataContactFvPatchVectorField::summary::reduce()
     Foam::reduce(newtonMax, maxOp<label>());
     Foam::reduce(projected, sumOp<label>());
     Foam::reduce(failed, sumOp<label>());
+    Foam::reduce(offEdge, sumOp<label>());
 }
 
 
@@ -141,6 +142,7 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
     summary_.newtonSum = 0;
     summary_.newtonMax = 0;
     summary_.failed = 0;
+    summary_.offEdge = 0;
     forAll(x, i)
     {
         const point inTool = motion.invTransformPoint(x[i]);
@@ -176,6 +178,7 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
             }
         }
         warmPatch_[i] = pr.patch;
+        summary_.offEdge += pr.beyond_boundary && pr.distance < 0.2*radius;
         g[i] = pr.gap;
         lazy_.gap[i] = pr.gap;
         lazy_.normal[i] = vector(pr.normal[0], pr.normal[1], pr.normal[2]);
@@ -594,6 +597,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     const scalarField gapPrev(state_.gap);
     state_.gap = gap;
     warnStartingSide(gap, m, s.h);
+    warnOffEdge();
     state_.active.update
     (
         gap, s.h, settings_.releaseTolerance, settings_.releaseIterations
@@ -814,6 +818,34 @@ void Foam::nagataContactFvPatchVectorField::evaluate
         anchorAtFaces();
         state_.positionKnown = true;
     }
+}
+
+
+// Points beyond the tool's open boundary are never penetrating (the tool
+// ends there); near the surface they are contact running off its edge (a
+// half-cylinder whose open edge turns into the contact: the force stops
+// rising, before with no word)
+void Foam::nagataContactFvPatchVectorField::warnOffEdge()
+{
+    if (step_.offEdgeWarned)
+    {
+        return;
+    }
+    label n = summary_.offEdge;
+    reduce(n, sumOp<label>());
+    if (n == 0)
+    {
+        return;
+    }
+    step_.offEdgeWarned = true;
+    WarningInFunction
+        << "patch " << patch().name() << ": at time "
+        << db().time().timeName() << ", " << n << " of its points near the"
+        << " surface " << surface().file() << " (within "
+        << 0.2*searchRadius() << ") lie beyond its open boundary, where the"
+        << " tool ends and nothing counts as penetrating: the contact runs"
+        << " off the tool's edge and loses force there. Extend the tool past"
+        << " the contact (said once a run)" << endl;
 }
 
 

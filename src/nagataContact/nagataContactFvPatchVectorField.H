@@ -191,6 +191,9 @@ public:
         label newtonMax = 0;
         label projected = 0;
         label failed = 0;
+        //- Points within a fifth of the search radius of the surface,
+        //- beyond its open boundary (they never count as penetrating)
+        label offEdge = 0;
 
         //- Sum (max for the maxima) over processors
         void reduce();
@@ -209,8 +212,10 @@ private:
         label iterations = 0;
         //- Wall time spent in updateCoeffs this time step [s]
         scalar seconds = 0;
-        //- The inverted-normals check was done
+        //- The start-side check was done (a run's first iteration)
         bool warned = false;
+        //- The contact was found running off the tool's edge (once a run)
+        bool offEdgeWarned = false;
     };
 
 
@@ -314,6 +319,10 @@ private:
         //- searchRadius, computed once when automatic
         scalar searchRadius();
 
+        //- Warn once a run when points near the surface lie beyond its
+        //- open boundary: the contact runs off the tool's edge
+        void warnOffEdge();
+
         //- A run's first iteration: warn when the state read was computed
         //- against another surface (its fingerprint), then take this one's
         void checkSurfaceFingerprint();
@@ -322,8 +331,8 @@ private:
         //- profile along the empty direction, or does not span the slab
         void checkTwoDimensionalTool();
 
-        //- Warn once per step when faces start on the tool's back (its
-        //- normals facing away) or deeper than a cell, saying which
+        //- Warn at a run's first iteration when faces start on the tool's
+        //- back (its normals facing away) or deeper than a cell, saying which
         void warnStartingSide
         (
             const scalarField& gap,

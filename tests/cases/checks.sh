@@ -1086,7 +1086,8 @@ check_two_dimensional_tool()
 # - a full 5 mm cylinder whose centre is 1 mm inside the block: "starts past
 #   its middle", and no flipNormals advice;
 # - the plane moved 2 cells up into the block: "start more than a cell deep
-#   behind", the penalty times the depth, and no flipNormals advice.
+#   behind", the penalty times the depth, and no flipNormals advice;
+# - the indenter cut to 4 degrees of arc: the contact runs off its edge.
 check_starting_side()
 {
     local ok=0
@@ -1132,7 +1133,19 @@ check_starting_side()
         || { echo "FAIL: the raised plane: no 'more than a cell deep behind' warning"; ok=1; }
     ! grep -q 'Set flipNormals' log.solver || { echo "FAIL: the raised plane was told to flip normals"; ok=1; }
     cd ..
-    [ "$ok" = 0 ] && echo "right: silent; inverted indenter and plane: $(grep -m1 -A1 'see its back' plane/log.solver | tr -s ' \n' ' ' | cut -c1-120)...; deep cylinder: past its middle; raised plane: deep behind"
+    # the contact running off the tool's edge: the indenter cut to 268-272
+    # degrees (3.5 mm wide, the contact about 6 mm) warns once; partialContact
+    # as it is (250-290 degrees) does not
+    ! grep -q 'off the tool.s edge' right/log.solver || { echo "FAIL: partialContact warned of its edge"; ok=1; }
+    fresh narrow partialContact
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
+        -v n=8 -v th0=268 -v th1=272 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+    foamDictionary -entry stressAnalysis.nCorrectors -set 200 system/fvSolution > /dev/null
+    solve
+    [ "$(grep -c 'off the tool.s edge' log.solver)" = 1 ] \
+        || { echo "FAIL: the narrow indenter: $(grep -c 'off the tool.s edge' log.solver) 'off the tool's edge' warnings, expected 1"; ok=1; }
+    cd ..
+    [ "$ok" = 0 ] && echo "right: silent; narrow indenter: off its edge; inverted indenter and plane: $(grep -m1 -A1 'see its back' plane/log.solver | tr -s ' \n' ' ' | cut -c1-120)...; deep cylinder: past its middle; raised plane: deep behind"
     return $ok
 }
 
