@@ -530,6 +530,90 @@ static void test_arc_swept_strips(void **state)
     ng_shape_free(&sphere);
 }
 
+/*
+ * A CAD corner below the feature angle: two flat strips of 2 x 2 quads
+ * (width x height) meeting at 50 degrees along the z axis, so that the normals along the
+ * fold are averaged and tilt one end of each edge across it only.  Both
+ * curved models round the fold; the arc model must do so no more than
+ * Nagata does (its guarded quadratic where the tangents are 3x apart), in
+ * the general path and in the swept one (the sheet is extruded along z).
+ * Before the guard, arc left the facets by 10x Nagata's distance here.
+ */
+static double fold_distance(ng_surface_model model, double extrusion_tol,
+                            double width, double height)
+{
+    double pts[3*15];
+    ng_index tris[3*16];
+    const double a = 50*TEST_PI/180;
+    int np = 0, nt = 0;
+    for (int i = 0; i < 5; ++i)         /* two facets each side of the fold */
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            double r = (i - 2)*width, *p = pts + 3*np++;
+            p[0] = i <= 2 ? r : r*cos(a);
+            p[1] = i <= 2 ? 0 : r*sin(a);
+            p[2] = height*k;
+        }
+    }
+    for (int i = 0; i < 4; ++i)         /* two rows of quads */
+    {
+        for (int k = 0; k < 2; ++k)
+        {
+            ng_index v00 = 3*i + k, v01 = v00 + 1, v10 = v00 + 3, v11 = v10 + 1;
+            ng_index t[6] = {v00, v10, v11, v00, v11, v01};
+            memcpy(tris + 3*nt, t, sizeof t);
+            nt += 2;
+        }
+    }
+    ng_surface_input in = {(size_t)np, pts, (size_t)nt, tris, NULL};
+    ng_surface_config cfg = ng_surface_config_default();
+    cfg.model = model;
+    cfg.extrusion_tol = extrusion_tol;
+    ng_surface *s = NULL, *flat = NULL;
+    assert_int_equal(ng_surface_build(&in, &cfg, &s, NULL), NG_OK);
+    cfg.model = NG_MODEL_FLAT;
+    assert_int_equal(ng_surface_build(&in, &cfg, &flat, NULL), NG_OK);
+    double worst = 0;
+    for (ng_index t = 0; t < (ng_index)nt; ++t)
+    {
+        for (int i = 0; i <= 8; ++i)
+        {
+            for (int j = 0; j <= i; ++j)
+            {
+                double x[3];
+                ng_patch_point(s, t, i/8.0, j/8.0, x);
+                ng_projection pr;
+                assert_int_equal(ng_project_point(flat, x, 1, t, NULL, &pr), NG_OK);
+                worst = fmax(worst, pr.distance);
+            }
+        }
+    }
+    ng_surface_destroy(s);
+    ng_surface_destroy(flat);
+    return worst;
+}
+
+static void test_arc_cad_fold(void **state)
+{
+    (void)state;
+    /* facets as wide as tall, and a letter's wall: 0.3 wide, 1 tall */
+    const double sizes[2][2] = {{0.5, 0.5}, {0.3, 1.0}};
+    for (int k = 0; k < 2; ++k)
+    {
+        double w = sizes[k][0], h = sizes[k][1];
+        double nagata = fold_distance(NG_MODEL_NAGATA, 0, w, h);
+        double arc = fold_distance(NG_MODEL_ARC, 0, w, h);
+        double nagata_swept = fold_distance(NG_MODEL_NAGATA, 1e-5, w, h);
+        double arc_swept = fold_distance(NG_MODEL_ARC, 1e-5, w, h);
+        REPORT("50-degree fold below the feature angle, facets %.1f x %.1f, distance from "
+               "the facets: Nagata %.3e, arc %.3e; swept Nagata %.3e, arc %.3e",
+               w, h, nagata, arc, nagata_swept, arc_swept);
+        assert_true(arc <= 1.5*nagata);
+        assert_true(arc_swept <= 1.5*nagata_swept);
+    }
+}
+
 int run_patch_tests(void)
 {
     const struct CMUnitTest tests[] = {
@@ -543,6 +627,7 @@ int run_patch_tests(void)
         cmocka_unit_test(test_box_contains_patch),
         cmocka_unit_test(test_derivatives_match_differences),
         cmocka_unit_test(test_arc_swept_strips),
+        cmocka_unit_test(test_arc_cad_fold),
     };
     return cmocka_run_group_tests_name("patch", tests, NULL, NULL);
 }
