@@ -245,7 +245,30 @@ static void reportSurface
         << "    triangles      " << tri.size() << nl
         << "    points         " << tri.nPoints() << nl
         << "    edges          " << info.n_edges << nl
-        << "    open edges     " << info.n_boundary_edges << nl
+        << "    open edges     " << info.n_boundary_edges;
+    if (info.n_boundary_edges)
+    {
+        // the first few, so that a sheet or a hole can be found
+        label shown = 0;
+        Info<< " (";
+        for (size_t t = 0; t < ng_surface_n_triangles(surf) && shown < 3; ++t)
+        {
+            for (int k = 0; k < 3 && shown < 3; ++k)
+            {
+                if (ng_surface_neighbour(surf, ng_index(t), k, nullptr) < 0)
+                {
+                    const labelledTri& f = tri[t];
+                    Info<< (shown++ ? ", " : "") << tri.points()[f[k]] << "-"
+                        << tri.points()[f[(k + 1)%3]];
+                }
+            }
+        }
+        Info<< (label(info.n_boundary_edges) > shown ? ", ..." : "")
+            << "): points beyond an open boundary never count as"
+            << " penetrating, and a sheet is one-sided (a body must meet it"
+            << " from the side its normals face)";
+    }
+    Info<< nl
         << "    crease edges   " << info.n_crease_edges
         << " (feature angle " << cfg.feature_angle << " deg)" << nl
         << "    guarded edges  " << info.n_guarded_edges << nl

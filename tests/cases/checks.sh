@@ -1499,9 +1499,12 @@ check_nagata_surface()
 {
     awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.064 -v n=13 -v th0=-4 -v th1=94 \
         -v z0=-0.001 -v z1=0.002 > tube.stl
-    nagataSurface tube.stl -refine 8 -output tube_smoothed > log.nagataSurface 2>&1 \
+    nagataSurface tube.stl -surfaceModel nagata -refine 8 -output tube_smoothed > log.nagataSurface 2>&1 \
         || { tail -n 20 log.nagataSurface; return 1; }
     [ -s tube_smoothed.vtk ] && [ -s tube_smoothed.stl ] || { echo "no VTK/STL written"; return 1; }
+    # the strip's open edges: counted, the first three named, what they mean
+    grep -q 'open edges     28 ((.*), \.\.\.): points beyond an open boundary never count as penetrating, and a sheet is one-sided' log.nagataSurface \
+        || { echo "FAIL: the open edges are not named"; grep 'open edges' log.nagataSurface; return 1; }
     local d
     d=$(sed -n 's/.*distance: max \([^,]*\),.*/\1/p' log.nagataSurface)
     awk -v d="$d" 'BEGIN {
@@ -1535,7 +1538,7 @@ check_nagata_surface()
         rev && /vertex/ { if (++v == 2) { held = $0; next } print; if (v == 3) print held; next }
         /endloop/ { v = 0 }
         { print }' tube.stl > tubeReversed.stl
-    nagataSurface tubeReversed.stl -refine 8 -output tubeReversed_smoothed > log.reversed 2>&1 \
+    nagataSurface tubeReversed.stl -surfaceModel nagata -refine 8 -output tubeReversed_smoothed > log.reversed 2>&1 \
         || { tail -n 20 log.reversed; return 1; }
     grep -q ": 2 of 26 triangles were oriented against their neighbours" log.reversed \
         || { echo; echo "FAIL: the 2 reversed triangles were not flipped"; return 1; }
