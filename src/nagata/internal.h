@@ -423,6 +423,9 @@ static inline void ng_test_corners(const ng_surface *s, const ng_patch_test *r,
  * triangle t. */
 double ng_flat_normal(const ng_surface *s, ng_index t, double n[3]);
 
+/* The box of the surface's points (surface.c). */
+void ng_points_box(const ng_surface *s, double lo[3], double hi[3]);
+
 /* The control net of patch t: 6 points (quadratic) or 10 (arc); returns
  * the count. */
 int ng_patch_net(const ng_surface *s, ng_index t, double cp[10][3]);

@@ -557,16 +557,7 @@ static void detect_extrusion(ng_surface *s)
         return;
     }
     double lo[3], hi[3], diag[3];
-    memcpy(lo, s->points, sizeof lo);
-    memcpy(hi, s->points, sizeof hi);
-    for (size_t i = 1; i < s->n_points; ++i)
-    {
-        for (int k = 0; k < 3; ++k)
-        {
-            lo[k] = fmin(lo[k], s->points[3*i + k]);
-            hi[k] = fmax(hi[k], s->points[3*i + k]);
-        }
-    }
+    ng_points_box(s, lo, hi);
     ng_sub(hi, lo, diag);
     double tol = s->config.extrusion_tol*ng_norm(diag);
     if (!(tol > 0))

@@ -506,11 +506,13 @@ done:
     return st;
 }
 
-static void compute_info(ng_surface *s)
+void ng_points_box(const ng_surface *s, double lo[3], double hi[3])
 {
-    ng_surface_info *info = &s->info;
-    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
-    double hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (int k = 0; k < 3; ++k)
+    {
+        lo[k] = HUGE_VAL;
+        hi[k] = -HUGE_VAL;
+    }
     for (size_t i = 0; i < s->n_points; ++i)
     {
         for (int k = 0; k < 3; ++k)
@@ -519,6 +521,13 @@ static void compute_info(ng_surface *s)
             hi[k] = fmax(hi[k], s->points[3*i + k]);
         }
     }
+}
+
+static void compute_info(ng_surface *s)
+{
+    ng_surface_info *info = &s->info;
+    double lo[3], hi[3];
+    ng_points_box(s, lo, hi);
     double diag[3];
     ng_sub(hi, lo, diag);
     info->bbox_diagonal = ng_norm(diag);
