@@ -257,7 +257,9 @@ static void reportSurface
             {
                 if (ng_surface_neighbour(surf, ng_index(t), k, nullptr) < 0)
                 {
-                    const labelledTri& f = tri[t];
+                    // the core's corner order (flipped triangles swap two)
+                    ng_index f[3];
+                    ng_surface_triangle(surf, ng_index(t), f);
                     Info<< (shown++ ? ", " : "") << tri.points()[f[k]] << "-"
                         << tri.points()[f[(k + 1)%3]];
                 }

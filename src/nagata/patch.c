@@ -421,14 +421,6 @@ static void arc_midpoint_normals(const ng_surface *s, size_t t, double net[30])
     int trusted = 0;
     for (int k = 0; k < 3; ++k)
     {
-        trusted += !(s->edge_flags[s->tri_edges[3*t + k]] & (NG_EDGE_CREASE | NG_EDGE_GUARDED));
-    }
-    if (trusted < 2)
-    {
-        return; /* one edge's normal alone would tilt the patch about the others */
-    }
-    for (int k = 0; k < 3; ++k)
-    {
         if (s->edge_flags[s->tri_edges[3*t + k]] & (NG_EDGE_CREASE | NG_EDGE_GUARDED))
         {
             continue;
@@ -452,6 +444,11 @@ static void arc_midpoint_normals(const ng_surface *s, size_t t, double net[30])
             r[i] += w*n[i]*target;
         }
         weight += w;
+        ++trusted;
+    }
+    if (trusted < 2)
+    {
+        return; /* one edge's normal alone would tilt the patch about the others */
     }
     double eps = 1e-3*weight + 1e-300;
     for (int i = 0; i < 3; ++i)

@@ -40,7 +40,6 @@ void Foam::nagataContactFvPatchVectorField::summary::reduce()
     Foam::reduce(newtonMax, maxOp<label>());
     Foam::reduce(projected, sumOp<label>());
     Foam::reduce(failed, sumOp<label>());
-    Foam::reduce(offEdge, sumOp<label>());
 }
 
 
@@ -70,7 +69,11 @@ void Foam::nagataContactFvPatchVectorField::readSettings(const dictionary& dict)
 const Foam::nagataRigidSurface&
 Foam::nagataContactFvPatchVectorField::surface() const
 {
-    return nagataRigidSurface::New(db().time(), settings_.surfaceDict());
+    if (!surface_)
+    {
+        surface_ = &nagataRigidSurface::New(db().time(), settings_.surfaceDict());
+    }
+    return *surface_;
 }
 
 
@@ -142,7 +145,7 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
     summary_.newtonSum = 0;
     summary_.newtonMax = 0;
     summary_.failed = 0;
-    summary_.offEdge = 0;
+    label offEdge = 0;
     forAll(x, i)
     {
         const point inTool = motion.invTransformPoint(x[i]);
@@ -178,12 +181,13 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
             }
         }
         warmPatch_[i] = pr.patch;
-        summary_.offEdge += pr.beyond_boundary && pr.distance < 0.2*radius;
+        offEdge += pr.beyond_boundary && pr.distance < 0.2*radius;
         g[i] = pr.gap;
         lazy_.gap[i] = pr.gap;
         lazy_.normal[i] = vector(pr.normal[0], pr.normal[1], pr.normal[2]);
         m[i] = motion.r().transform(lazy_.normal[i]);
     }
+    step_.offEdge = max(step_.offEdge, offEdge);
 }
 
 
@@ -313,6 +317,7 @@ void Foam::nagataContactFvPatchVectorField::printStepSummary() const
     step_.printedIndex = step_.timeIndex;
     summary s = summary_;
     s.reduce();
+    warnOffEdge(returnReduce(step_.offEdge, sumOp<label>()));
     Info<< "nagataContact " << patch().name() << ": active "
         << s.activePoints << "/" << s.points
         << ", max penetration " << s.maxPenetration
@@ -335,9 +340,11 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
     step_.iterations = 0;
     printStepSummary();
     step_.seconds = 0;
+    step_.offEdge = 0;
     state_.commit();
     relaxation_.reset(settings_.relaxationFactor);
     step_.timeIndex = db().time().timeIndex();
+    step_.timeName = db().time().timeName();
 }
 
 
@@ -597,7 +604,6 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     const scalarField gapPrev(state_.gap);
     state_.gap = gap;
     warnStartingSide(gap, m, s.h);
-    warnOffEdge();
     state_.active.update
     (
         gap, s.h, settings_.releaseTolerance, settings_.releaseIterations
@@ -729,7 +735,6 @@ void Foam::nagataContactFvPatchVectorField::warnStartingSide
     reduce(deepest, maxOp<scalar>());
     const nagataRigidSurface& surf = surface();
     const size_t openEdges = ng_surface_get_info(surf.surface())->n_boundary_edges;
-    const bool startOfRun = step_.timeIndex == db().time().startTimeIndex() + 1;
     if (nearBack > 0 && 2*nearBack > near)
     {
         OStringStream sheet;
@@ -750,7 +755,7 @@ void Foam::nagataContactFvPatchVectorField::warnStartingSide
             << (settings_.surfaceConfig.flip_normals ? "false" : "true")
             << sheet.str().c_str() << endl;
     }
-    else if (deepBack > 0 && startOfRun)
+    else if (deepBack > 0)
     {
         WarningInFunction
             << "patch " << patch().name() << ": " << deepBack << " faces start"
@@ -761,7 +766,7 @@ void Foam::nagataContactFvPatchVectorField::warnStartingSide
             << " outside the body and move it in (surfaceMotion), or take a"
             << " smaller first step; flipNormals does not help" << endl;
     }
-    else if (deepFront > 0 && startOfRun)
+    else if (deepFront > 0)
     {
         WarningInFunction
             << "patch " << patch().name() << ": " << deepFront << " faces start"
@@ -824,25 +829,20 @@ void Foam::nagataContactFvPatchVectorField::evaluate
 // Points beyond the tool's open boundary are never penetrating (the tool
 // ends there); near the surface they are contact running off its edge (a
 // half-cylinder whose open edge turns into the contact: the force stops
-// rising, before with no word)
-void Foam::nagataContactFvPatchVectorField::warnOffEdge()
+// rising, before with no word).  n: the most such points of the step's
+// iterations, summed over the processors
+void Foam::nagataContactFvPatchVectorField::warnOffEdge(const label n) const
 {
-    if (step_.offEdgeWarned)
-    {
-        return;
-    }
-    label n = summary_.offEdge;
-    reduce(n, sumOp<label>());
-    if (n == 0)
+    if (step_.offEdgeWarned || n == 0)
     {
         return;
     }
     step_.offEdgeWarned = true;
     WarningInFunction
-        << "patch " << patch().name() << ": at time "
-        << db().time().timeName() << ", " << n << " of its points near the"
+        << "patch " << patch().name() << ": at time " << step_.timeName
+        << ", " << n << " of its points near the"
         << " surface " << surface().file() << " (within "
-        << 0.2*searchRadius() << ") lie beyond its open boundary, where the"
+        << 0.2*searchRadius_ << ") lie beyond its open boundary, where the"
         << " tool ends and nothing counts as penetrating: the contact runs"
         << " off the tool's edge and loses force there. Extend the tool past"
         << " the contact (said once a run)" << endl;
@@ -895,6 +895,8 @@ void Foam::nagataContactFvPatchVectorField::checkTwoDimensionalTool()
     }
     vector e(Zero);
     e[d] = 1;
+    const septernion motion = toolTransformation();
+    const vector eTool(motion.r().invTransform(e));    // e in the tool's frame
     const nagataRigidSurface& surf = surface();
     const ng_surface* s = surf.surface();
     label across = 0;
@@ -905,7 +907,7 @@ void Foam::nagataContactFvPatchVectorField::checkTwoDimensionalTool()
         {
             double n[3];
             ng_surface_corner_normal(s, ng_index(t), k, n);
-            const scalar c = mag(n[d]);
+            const scalar c = mag(n[0]*eTool.x() + n[1]*eTool.y() + n[2]*eTool.z());
             along += c > 0.99;
             tilted += c > 0.1;
         }
@@ -926,7 +928,6 @@ void Foam::nagataContactFvPatchVectorField::checkTwoDimensionalTool()
     }
     // the tool's extent along e where it stands now, against the slab's
     const ng_surface_info* info = ng_surface_get_info(s);
-    const septernion motion = toolTransformation();
     scalar lo = GREAT, hi = -GREAT;
     for (label corner = 0; corner < 8; ++corner)
     {

@@ -191,9 +191,6 @@ public:
         label newtonMax = 0;
         label projected = 0;
         label failed = 0;
-        //- Points within a fifth of the search radius of the surface,
-        //- beyond its open boundary (they never count as penetrating)
-        label offEdge = 0;
 
         //- Sum (max for the maxima) over processors
         void reduce();
@@ -205,8 +202,10 @@ private:
     //- The time step's bookkeeping (not written)
     struct stepCounters
     {
-        //- The time step being iterated, and the last one logged
+        //- The time step being iterated (its index and time), and the last
+        //- one logged
         label timeIndex = -1;
+        word timeName;
         mutable label printedIndex = -1;
         //- Outer iterations (updateCoeffs calls) of this time step
         label iterations = 0;
@@ -214,8 +213,12 @@ private:
         scalar seconds = 0;
         //- The start-side check was done (a run's first iteration)
         bool warned = false;
+        //- The most points of an outer iteration within a fifth of the
+        //- search radius of the surface, beyond its open boundary (never
+        //- penetrating), this processor's
+        label offEdge = 0;
         //- The contact was found running off the tool's edge (once a run)
-        bool offEdgeWarned = false;
+        mutable bool offEdgeWarned = false;
     };
 
 
@@ -247,6 +250,10 @@ private:
 
         //- checkSurfaceFingerprint ran
         bool surfaceChecked_;
+
+        //- The shared surface, once looked up (its registry key parses
+        //- the surface keywords; copies look it up again)
+        mutable const nagataRigidSurface* surface_ = nullptr;
 
         //- The patch each point was projected onto last (warm start)
         labelList warmPatch_;
@@ -319,9 +326,9 @@ private:
         //- searchRadius, computed once when automatic
         scalar searchRadius();
 
-        //- Warn once a run when points near the surface lie beyond its
-        //- open boundary: the contact runs off the tool's edge
-        void warnOffEdge();
+        //- Warn once a run when n points near the surface lay beyond its
+        //- open boundary in a step: the contact runs off the tool's edge
+        void warnOffEdge(const label n) const;
 
         //- A run's first iteration: warn when the state read was computed
         //- against another surface (its fingerprint), then take this one's

@@ -158,7 +158,7 @@ Foam::vectorField Foam::nagataFileNormals::read
     const word ext = file.ext();
     long nConflicting = 0;
     NormalMap map;
-    if (ext == "obj")
+    if (nagataObjReader::isObj(file))
     {
         map = readObj(file, dict, nConflicting);
     }

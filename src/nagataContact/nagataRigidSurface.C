@@ -15,6 +15,7 @@
 #include "HashSet.H"
 #include "OStringStream.H"
 #include "unitConversion.H"
+#include "quaternion.H"
 
 #include <algorithm>
 #include <chrono>
@@ -117,15 +118,7 @@ Foam::nagataRigidSurface::placement Foam::nagataRigidSurface::readPlacement
                 << " a finite angle in degrees" << nl << exit(FatalIOError);
         }
         axis /= mag(axis);
-        // Rodrigues: R = cos I + sin [axis]x + (1 - cos) axis axis
-        const scalar a = degToRad(angle), c = std::cos(a), s = std::sin(a);
-        const tensor cross
-        (
-            0, -axis.z(), axis.y(),
-            axis.z(), 0, -axis.x(),
-            -axis.y(), axis.x(), 0
-        );
-        p.R = c*tensor::I + s*cross + (1 - c)*(axis*axis);
+        p.R = quaternion(axis, degToRad(angle)).R();
         p.origin = r.getOrDefault<point>("origin", Zero);
     }
     p.translate = t.getOrDefault<vector>("translate", Zero);
