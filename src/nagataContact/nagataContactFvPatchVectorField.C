@@ -688,7 +688,7 @@ Foam::scalar Foam::nagataContactFvPatchVectorField::searchRadius()
 //   gap); on an open surface, a sheet seen from behind;
 // - faces more than a cell deep do: the tool starts past its middle, and
 //   the contact would push them out through its far side (a block's top
-//   wrapped over a cylinder), which flipping does not cure;
+//   wrapped over a cylinder), which flipping does not cure: an error;
 // - faces more than a cell deep on the front side are a deep start, whose
 //   first step carries the penalty times that depth.
 // (The old test, most penetrating faces deeper than a cell, said flip
@@ -757,14 +757,17 @@ void Foam::nagataContactFvPatchVectorField::warnStartingSide
     }
     else if (deepBack > 0)
     {
-        WarningInFunction
+        // no answer comes of it (a block's top wrapped over the cylinder
+        // and pulled on it): stop, saying what to do
+        FatalErrorInFunction
             << "patch " << patch().name() << ": " << deepBack << " faces start"
             << " more than a cell deep inside the surface " << surf.file()
             << " (up to " << deepest << "), nearer its far side than the side"
             << " they came in by: the tool starts past its middle, and the"
-            << " contact pushes them out through its far side. Start the tool"
-            << " outside the body and move it in (surfaceMotion), or take a"
-            << " smaller first step; flipNormals does not help" << endl;
+            << " contact would push them out through its far side. Start the"
+            << " tool outside the body and move it in (surfaceMotion), or take"
+            << " a smaller first step; flipNormals does not help"
+            << exit(FatalError);
     }
     else if (deepFront > 0)
     {

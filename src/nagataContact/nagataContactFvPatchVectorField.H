@@ -338,8 +338,9 @@ private:
         //- profile along the empty direction, or does not span the slab
         void checkTwoDimensionalTool();
 
-        //- Warn at a run's first iteration when faces start on the tool's
-        //- back (its normals facing away) or deeper than a cell, saying which
+        //- At a run's first iteration: warn when faces start on the tool's
+        //- back (its normals facing away) or deeper than a cell, and stop
+        //- when they start past the tool's middle, saying which
         void warnStartingSide
         (
             const scalarField& gap,

@@ -1083,8 +1083,8 @@ check_two_dimensional_tool()
 # - the friction block on its plane, touching, the plane's normals inverted:
 #   the same warning (before: silent, zero force, and the block pushed
 #   through the plane used all 20000 outer iterations of each step);
-# - a full 5 mm cylinder whose centre is 1 mm inside the block: "starts past
-#   its middle", and no flipNormals advice;
+# - a full 5 mm cylinder whose centre is 1 mm inside the block: stops, "the
+#   tool starts past its middle ... move it in", no flipNormals advice;
 # - the plane moved 2 cells up into the block: "start more than a cell deep
 #   behind", the penalty times the depth, and no flipNormals advice;
 # - the indenter cut to 4 degrees of arc: the contact runs off its edge.
@@ -1116,10 +1116,9 @@ check_starting_side()
     fresh deep partialContact
     awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.005 -v cx=0 -v cy=-0.001 \
         -v n=72 -v th0=0 -v th1=360 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
-    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
-    solve
-    grep -A5 'past its middle' log.solver | tr -s ' \n' ' ' | grep -q 'faces start more than a cell deep inside the surface' \
-        || { echo "FAIL: the cylinder past the block's top: no 'past its middle' warning"; ok=1; }
+    blockMesh > log.blockMesh 2>&1
+    solidDisplacementFoam > log.solver 2>&1
+    expect_fatal log.solver $? "the cylinder past the block's top" "faces start" "past its middle" "move it in" || ok=1
     ! grep -q 'Set flipNormals' log.solver || { echo "FAIL: the deep cylinder was told to flip normals"; ok=1; }
     cd ..
     fresh raised frictionSliding
