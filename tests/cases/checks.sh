@@ -858,16 +858,18 @@ check_bad_surface()
             j = i; if (i == 11 || i == 39) j = i + 1; else if (i == 12 || i == 40) j = i - 1; print l[j] } }' \
         good.stl > reversed.stl
     local ok=0 n=0
+    # expect file pattern...: file as the tool rigidTube.<its extension>
+    # (0/D names that file), the solver stops naming it and the patterns
     expect()
     {
         local file="$1" status pattern
         shift
-        cp "$file" constant/triSurface/rigidTube.stl
+        cp "$file" "constant/triSurface/rigidTube.${file##*.}"
         rm -rf 1 postProcessing
         solidDisplacementFoam > log.$file 2>&1
         status=$?
         n=$((n + 1))
-        expect_fatal log.$file $status "$file" "rigidTube.stl" "$@" || { ok=1; return; }
+        expect_fatal log.$file $status "$file" "rigidTube.${file##*.}" "$@" || { ok=1; return; }
         echo "$file: $(grep -A1 -m1 'FATAL' log.$file | tail -n 1 | cut -c1-160)"
     }
     expect empty.stl "is empty"
@@ -931,21 +933,9 @@ check_bad_surface()
     awk '/^f/ && !d { print "f 1 2 99999"; d = 1; next } { print }' good.obj > badIndex.obj
     awk '/^f/ && !d { print "f 1 2"; d = 1; next } { print }' good.obj > shortFace.obj
     foamDictionary -entry boundaryField.outer.surface -set rigidTube.obj 0/D > /dev/null
-    expect_obj()
-    {
-        local file="$1" status
-        shift
-        cp "$file" constant/triSurface/rigidTube.obj
-        rm -rf 1 postProcessing
-        solidDisplacementFoam > log.$file 2>&1
-        status=$?
-        n=$((n + 1))
-        expect_fatal log.$file $status "$file" "rigidTube.obj" "$@" || { ok=1; return; }
-        echo "$file: $(grep -A1 -m1 'FATAL' log.$file | tail -n 1 | cut -c1-160)"
-    }
-    expect_obj nan.obj "line 1:" "'nan'" "not a finite number"
-    expect_obj badIndex.obj "line $((nv + 1)):" "names vertex 99999" "$nv are defined before it"
-    expect_obj shortFace.obj "line $((nv + 1)):" "three or more corners"
+    expect nan.obj "line 1:" "'nan'" "not a finite number"
+    expect badIndex.obj "line $((nv + 1)):" "names vertex 99999" "$nv are defined before it"
+    expect shortFace.obj "line $((nv + 1)):" "three or more corners"
     cp good.obj constant/triSurface/rigidTube.obj
     rm -rf 1 postProcessing
     solidDisplacementFoam > log.goodObj 2>&1 || { tail -n 20 log.goodObj; return 1; }
