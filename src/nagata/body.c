@@ -414,6 +414,51 @@ ng_status ng_body_surface_offsets(const ng_body_faces *b, const double *normals,
     return NG_OK;
 }
 
+/*
+ * A circle through c with normal N reaches the normal n at the point
+ * c + t - z N, t across N: on the circle of radius R, at angle a from c,
+ * t = R sin a, z = R (1 - cos a) = R sin^2 a/(1 + cos a) = (t.n)/(1 + N.n).
+ * A corner more than 90 degrees from N counts as at 90.
+ */
+ng_status ng_body_face_samples(const ng_body_faces *b, const double *normals,
+                               double feature_angle, const double *surface_centres,
+                               double *samples)
+{
+    ng_status st = check_body(b);
+    if (st != NG_OK || (b->n_points && !normals)
+        || (b->n_faces && (!surface_centres || !samples)) || !(feature_angle >= 0))
+    {
+        return st != NG_OK ? st : NG_ERR_INVALID;
+    }
+    double crease_cos = cos(0.5*feature_angle*NG_PI/180);
+    for (size_t f = 0; f < b->n_faces; ++f)
+    {
+        double nf[3], axis[3] = {0, 0, 0};
+        face_normal(b, f, nf);
+        ng_index s = b->face_start[f], m = b->face_start[f + 1] - s;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            ng_axpy(axis, 1, corner_normal(b, normals, nf, crease_cos, s, k), axis);
+        }
+        if (!(ng_normalise(axis) > 0))
+        {
+            memcpy(axis, nf, sizeof axis);
+        }
+        const double *c = surface_centres + 3*f;
+        for (ng_index k = 0; k < m; ++k)
+        {
+            const double *nk = corner_normal(b, normals, nf, crease_cos, s, k);
+            double t[3];
+            ng_sub(corner_point(b, s, m, k), c, t);
+            ng_axpy(t, -ng_dot(t, axis), axis, t);
+            double *out = samples + 3*(s + k);
+            ng_axpy(c, 1, t, out);
+            ng_axpy(out, -ng_dot(t, nk)/ng_max(1 + ng_dot(axis, nk), 1), axis, out);
+        }
+    }
+    return NG_OK;
+}
+
 ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
                           double *normals, double *offsets)
 {

@@ -125,3 +125,54 @@ ng_status ng_contact_relax_explicit(const ng_contact_law *law, double gap,
     }
     return NG_OK;
 }
+
+static double fan_area(const double x0[3], const double x1[3],
+                       const double centre[3])
+{
+    double e0[3], e1[3], c[3];
+    ng_sub(x0, centre, e0);
+    ng_sub(x1, centre, e1);
+    ng_cross(e0, e1, c);
+    return 0.5*ng_norm(c);
+}
+
+/*
+ * Two rules for the mean, with errors of opposite sign on a quadratic gap:
+ * the centre's value (the midpoint rule), and the mean of the gap linear on
+ * each fan triangle (centre, corner k, corner k + 1), each triangle's the
+ * mean of its three values, weighted by its area.  On a square of side h
+ * and g = x.H x/2 the first errs by -h^2 tr(H)/24, the second by
+ * +h^2 tr(H)/24, so their mean is exact on parallelograms:
+ *   mean = (2/3) g_c + (1/3) sum w_k g_k,  w_k = (A_(k-1) + A_k)/2A.
+ * Both give g(c) for a linear gap (the area centroid c satisfies
+ * c = c/3 + (2/3) sum w_k x_k).
+ */
+ng_status ng_contact_face_gap(int n, const double (*corners)[3],
+                              const double centre[3], double gap_centre,
+                              const double *gap_samples, double *mean_gap)
+{
+    *mean_gap = 0;
+    if (n < 3 || !corners || !centre || !gap_samples || !finite3(centre)
+     || !isfinite(gap_centre))
+    {
+        return NG_ERR_INVALID;
+    }
+    double area = 0, sum = 0;
+    for (int k = 0; k < n; ++k)
+    {
+        const int next = (k + 1) % n;
+        if (!finite3(corners[k]) || !isfinite(gap_samples[k]))
+        {
+            return NG_ERR_INVALID;
+        }
+        const double a = fan_area(corners[k], corners[next], centre);
+        area += a;
+        sum += a*(gap_samples[k] + gap_samples[next])/2;
+    }
+    if (!(area > 0))
+    {
+        return NG_ERR_INVALID;
+    }
+    *mean_gap = (2*gap_centre + sum/area)/3;
+    return NG_OK;
+}

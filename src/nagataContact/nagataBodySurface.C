@@ -205,4 +205,26 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::offsets
 }
 
 
+Foam::tmp<Foam::pointField> Foam::nagataBodySurface::samples
+(
+    const pointField& deformedPoints,
+    const pointField& surfaceCentres,
+    const scalar featureAngle
+) const
+{
+    const ng_body_faces body = bodyFaces(deformedPoints, faceStart_, facePoints_);
+    const vectorField normals(pointNormals(deformedPoints));
+    tmp<pointField> tsamples(new pointField(facePoints_.size()));
+    check
+    (
+        ng_body_face_samples
+        (
+            &body, normals.cdata()->cdata(), featureAngle,
+            surfaceCentres.cdata()->cdata(), tsamples.ref().data()->data()
+        )
+    );
+    return tsamples;
+}
+
+
 // ************************************************************************* //

@@ -22,7 +22,8 @@ Note
     crease of the body stays sharp).
 
     The patch's topology (corner lists, open points) is set up once; the
-    offsets are recomputed for each deformed state.
+    offsets and the samples near the corners are recomputed for each
+    deformed state.
 
 SourceFiles
     nagataBodySurface.C
@@ -79,6 +80,17 @@ public:
         tmp<vectorField> offsets
         (
             const pointField& deformedPoints,
+            const scalar featureAngle
+        ) const;
+
+        //- Points of the smoothed surface near each face's corners
+        //- (ng_body_face_samples), face by face in the order of the
+        //- corners, for the deformed points and the faces' smoothed
+        //- centres (surfaceCentres)
+        tmp<pointField> samples
+        (
+            const pointField& deformedPoints,
+            const pointField& surfaceCentres,
             const scalar featureAngle
         ) const;
 };

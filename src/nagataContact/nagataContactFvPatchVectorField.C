@@ -91,10 +91,30 @@ void Foam::nagataContactFvPatchVectorField::project
 {
     const bool atPoints =
         settings_.evaluateAt == nagataContactSettings::evaluation::points;
-    const pointField x(atPoints ? deformedPatchPoints() : bodyFacePoints());
+    const bool mean =
+        settings_.evaluateAt == nagataContactSettings::evaluation::surfaceMean;
+    pointField x(atPoints ? deformedPatchPoints() : bodyFacePoints());
+    boolList exact(exactPoints(atPoints));
+    if (mean)
+    {
+        // the centres, then the samples near each face's corners, exact
+        // on the faces near the tool (a lower bound in a mean is no bound)
+        const pointField centres(x);
+        exact = nearFaces(centres, exact);
+        x.append(faceSamplePoints(centres, exact));
+        const boolList near(exact);
+        const faceList& faces = patch().patch().localFaces();
+        forAll(faces, facei)
+        {
+            for (label k = 0; k < faces[facei].size(); ++k)
+            {
+                exact.append(near[facei]);
+            }
+        }
+    }
     scalarField g(x.size(), radius);
     vectorField m(x.size(), Zero);
-    projectPoints(x, exactPoints(atPoints), radius, g, m);
+    projectPoints(x, exact, radius, g, m);
 
     const septernion motion = toolTransformation();
     const vectorField deformedCf(patch().Cf() + *this);
@@ -106,10 +126,150 @@ void Foam::nagataContactFvPatchVectorField::project
     {
         pointsToFaces(x, deformedCf, g, m, gap, normal);
     }
+    else if (mean)
+    {
+        faceMeanGaps(SubField<vector>(x, size()), g, m, gap, normal);
+    }
     else
     {
         gap = g;
         normal = m;
+    }
+}
+
+
+// A face is near the tool unless its centre's last gap, less the distance
+// the centre has moved since (in the tool's frame), exceeds twice its
+// largest corner distance: the gap is a distance, so within that of the
+// centre every point of the face has a positive gap, and so has the mean
+Foam::boolList Foam::nagataContactFvPatchVectorField::nearFaces
+(
+    const pointField& centres,
+    const boolList& exact
+) const
+{
+    const septernion motion = toolTransformation();
+    const faceList& faces = patch().patch().localFaces();
+    const pointField& points = patch().patch().localPoints();
+    const pointField& Cf = patch().Cf();
+    boolList near(faces.size(), true);
+    if (debug || lazy_.gap.size() < faces.size())
+    {
+        return near;
+    }
+    forAll(faces, facei)
+    {
+        scalar reach = 0;
+        for (const label p : faces[facei])
+        {
+            reach = max(reach, mag(points[p] - Cf[facei]));
+        }
+        const point inTool = motion.invTransformPoint(centres[facei]);
+        const scalar bound =
+            lazy_.gap[facei] - mag(inTool - lazy_.position[facei]);
+        near[facei] = exact[facei] || !(bound > 2*reach);
+    }
+    return near;
+}
+
+
+// The samples near each face's corners on the body's smoothed surface, face
+// by face; a face far from the tool keeps its centre for each (its lazy
+// bound keeps them from being projected), and with no face near on any
+// processor no point is interpolated
+Foam::tmp<Foam::pointField>
+Foam::nagataContactFvPatchVectorField::faceSamplePoints
+(
+    const pointField& centres,
+    const boolList& near
+) const
+{
+    const faceList& faces = patch().patch().localFaces();
+    tmp<pointField> tsamples(new pointField(0));
+    pointField& samples = tsamples.ref();
+    if (returnReduce(findIndex(near, true) >= 0, orOp<bool>()))
+    {
+        samples = bodySurface().samples
+        (
+            deformedPatchPoints(), centres,
+            ng_surface_get_config(surface().surface())->feature_angle
+        );
+    }
+    else
+    {
+        label n = 0;
+        for (const face& f : faces)
+        {
+            n += f.size();
+        }
+        samples.setSize(n);
+    }
+    label sample = 0;
+    forAll(faces, facei)
+    {
+        for (label k = 0; k < faces[facei].size(); ++k, ++sample)
+        {
+            if (!near[facei])
+            {
+                samples[sample] = centres[facei];
+            }
+        }
+    }
+    return tsamples;
+}
+
+
+// evaluateAt surfaceMean: the gap g at the face centres xf (the first
+// size()) and at the samples near the corners (the rest, face by face),
+// averaged over each face by ng_contact_face_gap (the normals are the
+// centres'); the fan's areas from the undeformed face moved to xf
+void Foam::nagataContactFvPatchVectorField::faceMeanGaps
+(
+    const UList<point>& xf,
+    const scalarField& g,
+    const vectorField& m,
+    scalarField& gap,
+    vectorField& normal
+) const
+{
+    const faceList& faces = patch().patch().localFaces();
+    const pointField& points = patch().patch().localPoints();
+    label sample = faces.size();
+    std::vector<double> corners, sampleGaps;
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        corners.resize(3*f.size());
+        sampleGaps.resize(f.size());
+        const vector shift = xf[facei] - patch().Cf()[facei];
+        forAll(f, k)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                corners[3*k + d] = points[f[k]][d] + shift[d];
+            }
+            sampleGaps[k] = g[sample++];
+        }
+        const double centre[3] = {xf[facei].x(), xf[facei].y(), xf[facei].z()};
+        double meanGap;
+        if
+        (
+            ng_contact_face_gap
+            (
+                f.size(),
+                reinterpret_cast<const double (*)[3]>(corners.data()),
+                centre, g[facei], sampleGaps.data(), &meanGap
+            ) != NG_OK
+        )
+        {
+            FatalErrorInFunction
+                << "nagataContact on patch " << patch().name() << ": face "
+                << facei << " has a non-finite gap (at its centre "
+                << g[facei] << "): the solution has diverged"
+                << exit(FatalError);
+        }
+        gap[facei] = meanGap;
+        normal[facei] = m[facei];
     }
 }
 
@@ -260,15 +420,22 @@ Foam::nagataContactFvPatchVectorField::deformedPatchPoints() const
 }
 
 
-Foam::tmp<Foam::vectorField>
-Foam::nagataContactFvPatchVectorField::surfaceOffsets() const
+const Foam::nagataBodySurface&
+Foam::nagataContactFvPatchVectorField::bodySurface() const
 {
     if (!body_)
     {
         body_.reset(new nagataBodySurface(patch()));
     }
+    return *body_;
+}
+
+
+Foam::tmp<Foam::vectorField>
+Foam::nagataContactFvPatchVectorField::surfaceOffsets() const
+{
     // the body's creases by the tool's featureAngle
-    return body_->offsets
+    return bodySurface().offsets
     (
         deformedPatchPoints(),
         ng_surface_get_config(surface().surface())->feature_angle
@@ -280,7 +447,11 @@ Foam::tmp<Foam::pointField>
 Foam::nagataContactFvPatchVectorField::bodyFacePoints()
 {
     tmp<pointField> tx(new pointField(patch().Cf() + *this));
-    if (settings_.evaluateAt != nagataContactSettings::evaluation::surface)
+    if
+    (
+        settings_.evaluateAt != nagataContactSettings::evaluation::surface
+     && settings_.evaluateAt != nagataContactSettings::evaluation::surfaceMean
+    )
     {
         return tx;
     }

@@ -35,7 +35,7 @@ Usage
         tangentialPenaltyScale | kt = min(k, this (2mu+lambda)/h), > 0  | no       | 10
         contactScheme    | implicit or explicit                         | no       | implicit
         relaxationFactor | initial under-relaxation factor, in (0,1]    | no       | 0.5 (implicit), 0.01 (explicit)
-        evaluateAt       | surface, faces or points                     | no       | surface
+        evaluateAt       | surface, surfaceMean, faces or points        | no       | surface
         surfaceMotion    | solidBodyMotionFunction dictionary of the tool | no     | none
         searchRadius     | [m] points farther from the tool are open    | no       | max(5 face sizes, 2 tool edges)
         releaseTolerance | gap/h above which an active face may open    | no       | 1e-3
@@ -96,7 +96,12 @@ Note
     on spheres, cylinders and arcs meshed regularly or graded; on a curved
     body a face centre lies inside it by the chord's sagitta), the offsets
     taken once per time
-    step; faces, the deformed face centres; points, the deformed patch
+    step; surfaceMean, the mean gap over each face of that boundary,
+    (2/3) of its centre's and (1/3) of samples near its corners
+    (nagataBodySurface::samples, heights from the point normals of each
+    outer iteration; ng_contact_face_gap), so that a face the contact's
+    edge crosses carries the part it covers, only faces near the tool
+    sampled; faces, the deformed face centres; points, the deformed patch
     points, their gaps and normals taken to the faces by inverse distance
     (the paper).
 
@@ -291,6 +296,23 @@ private:
             const scalar radius
         );
 
+        //- evaluateAt surfaceMean: the faces that may touch the tool (all
+        //- but those whose centre's lazy bound clears the face)
+        boolList nearFaces
+        (
+            const pointField& centres,
+            const boolList& exact
+        ) const;
+
+        //- evaluateAt surfaceMean: the samples near each face's corners
+        //- (nagataBodySurface::samples), the centre for each of a face
+        //- not near
+        tmp<pointField> faceSamplePoints
+        (
+            const pointField& centres,
+            const boolList& near
+        ) const;
+
         //- Project points x onto the surface: gap (radius where none is
         //- found), unit normal (global frame); points not exact whose last
         //- gap bounds them away from the tool keep a bound; counts the
@@ -307,6 +329,19 @@ private:
         //- The evaluation points whose gaps must be exact: of faces in
         //- contact or with traction left
         boolList exactPoints(const bool atPoints) const;
+
+        //- evaluateAt surfaceMean: the face gaps, the mean over each face
+        //- (ng_contact_face_gap) of the gaps g at the centres xf (the
+        //- first size()) and at the samples (the rest, face by face); the
+        //- normals the centres'
+        void faceMeanGaps
+        (
+            const UList<point>& xf,
+            const scalarField& g,
+            const vectorField& m,
+            scalarField& gap,
+            vectorField& normal
+        ) const;
 
         //- Point gaps and normals to the faces by inverse distance (the
         //- paper), the points x deformed, the faces' centres xf
@@ -367,6 +402,9 @@ private:
         //- Offsets from the deformed face centres to the body's smoothed
         //- boundary, for D as it is now
         tmp<vectorField> surfaceOffsets() const;
+
+        //- The body's smoothed boundary (set up on first use)
+        const nagataBodySurface& bodySurface() const;
 
         //- Deformed patch points: local points plus D interpolated to them
         tmp<pointField> deformedPatchPoints() const;

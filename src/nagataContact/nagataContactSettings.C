@@ -14,6 +14,7 @@ Foam::nagataContactSettings::evaluationNames
     {evaluation::faces, "faces"},
     {evaluation::points, "points"},
     {evaluation::surface, "surface"},
+    {evaluation::surfaceMean, "surfaceMean"},
 });
 
 

@@ -43,7 +43,7 @@ class nagataContactSettings
 public:
 
     //- Where the gap is measured on the body (evaluateAt)
-    enum class evaluation { faces, points, surface };
+    enum class evaluation { faces, points, surface, surfaceMean };
 
     static const Enum<evaluation> evaluationNames;
 

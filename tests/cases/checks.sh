@@ -1340,6 +1340,49 @@ check_partial_contact()
     return $ok
 }
 
+# evaluateAt surfaceMean (the mean gap over each face, from its centre and
+# samples near its corners) on partialContact's 2D Hertz press: the
+# half-width within half a face of Hertz's and the peak pressure within 2%
+# (measured +0.8%) for the force it gives; the force within 1% of evaluateAt
+# surface's (measured -0.18%) and the implicit scheme's outer iterations
+# within 20% of its (measured the same, 208)
+check_face_mean_gap()
+{
+    local ev
+    mkdir -p constant/triSurface
+    make_indenter
+    blockMesh > log.blockMesh 2>&1 || return 1
+    cp 0/D D.orig
+    for ev in surface surfaceMean
+    do
+        rm -rf 1 postProcessing
+        cp D.orig 0/D
+        foamDictionary -entry boundaryField.top.evaluateAt -set $ev 0/D > /dev/null
+        solidDisplacementFoam > log.$ev 2>&1 || { tail -n 20 log.$ev; return 1; }
+        awk -v ev=$ev -v iters="$(grep -c 'Solving for Dx' log.$ev)" 'NR > 1 {
+                p[NR] = $8; F += -$10*$13
+                if ($8 > pmax) pmax = $8
+            }
+            END {
+                for (i in p) if (p[i] > 1e-3*pmax) n++
+                E = 2e8; nu = 0.3; R = 0.05; t = 0.001; w = 0.0005
+                Es = E/(1 - nu*nu); P = F/t
+                a = sqrt(4*P*R/(3.141592653589793*Es)); p0 = 2*P/(3.141592653589793*a)
+                printf "%s %.10g %d %d %.6g %.6g %.6g %.6g\n", ev, F, iters, n, n*w/2, a, pmax, p0
+            }' postProcessing/contact/1/top_faces.dat >> figures
+    done
+    awk '{ F[$1] = $2; it[$1] = $3; half[$1] = $5; a[$1] = $6; pmax[$1] = $7; p0[$1] = $8 }
+        END {
+            s = "surface"; m = "surfaceMean"; w = 0.0005
+            dF = (F[m] - F[s])/F[s]; dp = (pmax[m] - p0[m])/p0[m]
+            printf "surfaceMean: Fn %.6g (surface %.6g, %+.2f%%), %d outer iterations (surface %d), half-width %.3f mm (Hertz %.3f), peak %.4f MPa (Hertz %.4f, %+.2f%%)\n", \
+                F[m], F[s], 100*dF, it[m], it[s], 1000*half[m], 1000*a[m], pmax[m]/1e6, p0[m]/1e6, 100*dp
+            bad = (dF < 0 ? -dF : dF) > 0.01 || it[m] > 1.2*it[s] || half[m] < a[m] - w/2 || half[m] > a[m] + w/2 \
+               || (dp < 0 ? -dp : dp) > 0.02
+            exit bad
+        }' figures
+}
+
 # Coulomb friction: a block 10 x 5 mm (20 x 10 cells, plane strain) pressed
 # 10 um onto a rigid plane, its top then dragged along x over 5 steps,
 # mu = 0.3.  Dragged by 1 mm: it slides, |Ft|/Fn = mu to 1% on the last

@@ -477,6 +477,94 @@ static void test_empty_and_invalid(void **state)
     assert_int_equal(ng_body_offsets(&nan, 60, NULL, offsets), NG_ERR_NONFINITE);
 }
 
+/* The samples near the corners (ng_body_face_samples) lie on the sphere or
+ * the cylinder with exact normals, and stay there when the corners are
+ * moved off it (as corners averaged from face centres are): every corner
+ * moved inward along its normal by b leaves the samples within 0.05 b. */
+static void test_face_samples_on_surface(void **state)
+{
+    (void)state;
+    const body_kind kinds[] = {SPHERE, CYLINDER};
+    for (int which = 0; which < 2; ++which)
+    {
+        body_shape a = {kinds[which], 2.0, 15*TEST_PI/180, 0.3, 1, 7, 6, 5};
+        grid g = make_grid(a.n_u, a.n_v, place_body, &a);
+        size_t np = g.faces.n_points, nf = g.faces.n_faces;
+        double *normals = malloc(3*np*sizeof *normals);
+        double *centres = malloc(3*nf*sizeof *centres);
+        double *samples = malloc(3*4*nf*sizeof *samples);
+        const double b = 1e-3*a.radius;
+        for (int moved = 0; moved < 2; ++moved)
+        {
+            for (size_t p = 0; p < np; ++p)
+            {
+                double *x = g.points + 3*p, *n = normals + 3*p;
+                memcpy(n, x, 3*sizeof *n);
+                if (a.kind == CYLINDER)
+                {
+                    n[2] = 0;
+                }
+                const double r = norm3(n);
+                for (int c = 0; c < 3; ++c)
+                {
+                    n[c] /= r;
+                }
+                for (int c = 0; c < 3 && moved; ++c)
+                {
+                    x[c] -= b*n[c];
+                }
+            }
+            /* each face's centre on the surface, along its corner normals' sum */
+            for (size_t f = 0; f < nf; ++f)
+            {
+                double axis[3] = {0, 0, 0}, mean[3] = {0, 0, 0};
+                for (int k = 0; k < 4; ++k)
+                {
+                    for (int c = 0; c < 3; ++c)
+                    {
+                        axis[c] += normals[3*g.corners[4*f + k] + c];
+                        mean[c] += 0.25*g.points[3*g.corners[4*f + k] + c];
+                    }
+                }
+                const double l = norm3(axis);
+                double *x = centres + 3*f, r = a.radius;
+                if (a.kind == SPHERE)
+                {
+                    for (int c = 0; c < 3; ++c)
+                    {
+                        x[c] = r*axis[c]/l;
+                    }
+                }
+                else
+                {
+                    x[0] = r*axis[0]/l;
+                    x[1] = r*axis[1]/l;
+                    x[2] = mean[2];
+                }
+            }
+            assert_int_equal(ng_body_face_samples(&g.faces, normals, 60, centres, samples),
+                             NG_OK);
+            double worst = 0, corners = 0;
+            for (size_t f = 0; f < nf; ++f)
+            {
+                for (int k = 0; k < 4; ++k)
+                {
+                    worst = fmax(worst, fabs(body_gap(&a, samples + 3*(4*f + k))));
+                    corners = fmax(corners, fabs(body_gap(&a, g.points + 3*g.corners[4*f + k])));
+                }
+            }
+            REPORT("%s, irregular 15-degree quads, corners %s: samples off the surface by %.2e R "
+                   "(the corners by %.2e R)", kind_name(a.kind), moved ? "moved in by 1e-3 R" : "on it",
+                   worst/a.radius, corners/a.radius);
+            assert_true(worst < (moved ? 0.05*b : 1e-13*a.radius));
+        }
+        free(samples);
+        free(centres);
+        free(normals);
+        free_grid(&g);
+    }
+}
+
 int run_body_tests(void)
 {
     const struct CMUnitTest tests[] =
@@ -488,6 +576,7 @@ int run_body_tests(void)
         cmocka_unit_test(test_sphere_triangles_exact),
         cmocka_unit_test(test_crease_keeps_faces_flat),
         cmocka_unit_test(test_empty_and_invalid),
+        cmocka_unit_test(test_face_samples_on_surface),
     };
     return cmocka_run_group_tests_name("body", tests, NULL, NULL);
 }

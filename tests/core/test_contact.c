@@ -1,7 +1,8 @@
 /*
  * test_contact.c - the contact law: penalty pressure, no tangential work
  * without friction, stick below the Coulomb limit, slip on it, history
- * carried onto a new tangent plane, a moving tool dragging.
+ * carried onto a new tangent plane, a moving tool dragging; a face's mean
+ * gap.
  */
 #include "tests.h"
 
@@ -273,6 +274,119 @@ static void test_invalid_law(void **state)
     assert_int_equal(ng_contact_evaluate(&law, NAN, up, x, NULL, &r), NG_ERR_INVALID);
 }
 
+/* A skewed quad in the plane z = 0.1 x + 0.2 y and its area centroid (the fan from any
+ * point of a planar polygon gives the same), and a gap linear on it */
+static const double quad[4][3] = {{0, 0, 0}, {1.3, 0.1, 0.15}, {1.1, 0.9, 0.29}, {-0.2, 1.2, 0.22}};
+static const double slope[3] = {0.8, -0.5, 0.1};
+
+static double linear_gap(const double x[3], double level)
+{
+    return level + slope[0]*x[0] + slope[1]*x[1] + slope[2]*x[2];
+}
+
+static void quad_centroid(double c[3])
+{
+    double area = 0;
+    c[0] = c[1] = c[2] = 0;
+    for (int k = 1; k < 3; ++k)
+    {
+        double e0[3], e1[3], n[3];
+        for (int d = 0; d < 3; ++d)
+        {
+            e0[d] = quad[k][d] - quad[0][d];
+            e1[d] = quad[k + 1][d] - quad[0][d];
+        }
+        n[0] = e0[1]*e1[2] - e0[2]*e1[1];
+        n[1] = e0[2]*e1[0] - e0[0]*e1[2];
+        n[2] = e0[0]*e1[1] - e0[1]*e1[0];
+        const double a = 0.5*sqrt(n[0]*n[0] + n[1]*n[1] + n[2]*n[2]);
+        for (int d = 0; d < 3; ++d)
+        {
+            c[d] += a*(quad[0][d] + quad[k][d] + quad[k + 1][d])/3;
+        }
+        area += a;
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+        c[d] /= area;
+    }
+}
+
+/* The mean over the quad of x.H x, by the midpoints of a 400x400
+ * subdivision of its triangles (0,1,2) and (0,2,3) */
+static double quad_mean_by_sampling(const double H[3])
+{
+    const int m = 400;
+    double sum = 0, total = 0;
+    for (int t = 0; t < 2; ++t)
+    {
+        const double *a = quad[0], *b = quad[t + 1], *c = quad[t + 2];
+        double e0[3], e1[3], n[3];
+        for (int d = 0; d < 3; ++d)
+        {
+            e0[d] = b[d] - a[d];
+            e1[d] = c[d] - a[d];
+        }
+        n[0] = e0[1]*e1[2] - e0[2]*e1[1];
+        n[1] = e0[2]*e1[0] - e0[0]*e1[2];
+        n[2] = e0[0]*e1[1] - e0[1]*e1[0];
+        const double w = 0.5*sqrt(n[0]*n[0] + n[1]*n[1] + n[2]*n[2])/(m*m);
+        for (int i = 0; i < m; ++i)
+        {
+            for (int j = 0; i + j < m; ++j)
+            {
+                for (int down = 0; down < 2 && !(down && i + j == m - 1); ++down)
+                {
+                    const double u = (i + (down ? 2.0 : 1.0)/3)/m, v = (j + (down ? 2.0 : 1.0)/3)/m;
+                    double g = 0;
+                    for (int d = 0; d < 3; ++d)
+                    {
+                        const double x = a[d] + u*e0[d] + v*e1[d];
+                        g += H[d]*x*x;
+                    }
+                    sum += w*g;
+                    total += w;
+                }
+            }
+        }
+    }
+    return sum/total;
+}
+
+/* The mean gap over a face: a gap linear on a skewed quad in a tilted plane
+ * gives its centroid's; a quadratic one is near its exact mean (exact on
+ * parallelograms), where the centre alone errs by 0.093; bad input is
+ * refused */
+static void test_face_gap(void **state)
+{
+    (void)state;
+    double centre[3], g[4], mean;
+    quad_centroid(centre);
+    for (int k = 0; k < 4; ++k)
+    {
+        g[k] = linear_gap(quad[k], 0.3);
+    }
+    assert_int_equal(ng_contact_face_gap(4, quad, centre, linear_gap(centre, 0.3), g, &mean),
+                     NG_OK);
+    assert_true(fabs(mean - linear_gap(centre, 0.3)) < 1e-14);
+    const double H[3] = {0.5, 0.25, 0};
+    for (int k = 0; k < 4; ++k)
+    {
+        g[k] = H[0]*quad[k][0]*quad[k][0] + H[1]*quad[k][1]*quad[k][1];
+    }
+    const double gc = H[0]*centre[0]*centre[0] + H[1]*centre[1]*centre[1];
+    assert_int_equal(ng_contact_face_gap(4, quad, centre, gc, g, &mean), NG_OK);
+    const double exact = quad_mean_by_sampling(H);
+    REPORT("quadratic gap on a skewed quad: mean %.6f, exact %.6f, centre %.6f", mean, exact, gc);
+    assert_true(fabs(mean - exact) < 1e-2 && exact - gc > 0.09);
+    g[3] = NAN;
+    assert_int_equal(ng_contact_face_gap(2, quad, centre, 0, g, &mean), NG_ERR_INVALID);
+    assert_int_equal(ng_contact_face_gap(4, quad, centre, 0, g, &mean), NG_ERR_INVALID);
+    const double line[3][3] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+    g[3] = 0;
+    assert_int_equal(ng_contact_face_gap(3, line, line[1], 0, g, &mean), NG_ERR_INVALID);
+}
+
 int run_contact_tests(void)
 {
     const struct CMUnitTest tests[] = {
@@ -288,6 +402,7 @@ int run_contact_tests(void)
         cmocka_unit_test(test_moving_tool_drags),
         cmocka_unit_test(test_stick_offset),
         cmocka_unit_test(test_invalid_law),
+        cmocka_unit_test(test_face_gap),
     };
     return cmocka_run_group_tests_name("contact", tests, NULL, NULL);
 }

@@ -22,6 +22,7 @@
  *   ng_body_open_equations   open-boundary tilt equations, per point  (sum)
  *   ng_body_open_tilt        solve them: corrected open-point normals
  *   ng_body_surface_offsets  per face, the offset to its smoothed centre
+ *   ng_body_face_samples     per corner, the smoothed surface near it
  *
  * ng_body_offsets runs them all for one processor's faces (serial).
  */
@@ -125,6 +126,24 @@ void ng_body_open_tilt(size_t n_points, const double *equations,
 ng_status ng_body_surface_offsets(const ng_body_faces *body,
                                   const double *normals, double feature_angle,
                                   double *offsets);
+
+/*
+ * Points of the smoothed surface near each face's corners, at which a gap
+ * varies over the face: for corner k, with N the normalised sum of the
+ * corner normals (as ng_body_surface_offsets takes them, a crease's corner
+ * its face's normal) and t_k the part of x_k - c_f across N, c_f the face's
+ * smoothed centre (surface_centres, 3 per face),
+ *   s_k = c_f + t_k - (t_k.n_k)/(1 + N.n_k) N,
+ * where the circle through c_f with normal N reaches normal n_k (body.c).
+ * Exact on spheres and cylinders with exact normals; the heights come from
+ * normals, not from the corners' positions, so corners that are averages of
+ * face centres (off a curved surface by about h^2 curvature/8) leave them
+ * unchanged to that order.  samples: 3 per corner, in face_start's layout.
+ * Errors as ng_body_surface_offsets.
+ */
+ng_status ng_body_face_samples(const ng_body_faces *body, const double *normals,
+                               double feature_angle, const double *surface_centres,
+                               double *samples);
 
 /* All stages for one processor's faces: normals (3 per point, may be NULL)
  * and offsets (3 per face).  NG_ERR_DEGENERATE where a point's normal sum

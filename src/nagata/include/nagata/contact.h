@@ -109,6 +109,29 @@ ng_status ng_contact_relax_explicit(const ng_contact_law *law, double gap,
                                     const double t_old[3], const double t_law[3],
                                     int sticking, double t_new[3]);
 
+/*
+ * The mean gap over a polygonal face of n >= 3 corners, from the gap at its
+ * centre (its area centroid) and at a sample of the body's surface near
+ * each corner (ng_body_face_samples): (2/3) g_centre + (1/3) sum w_k g_k,
+ * w_k = (A_(k-1) + A_k)/2A with A_k the area of the fan triangle (centre,
+ * corner k, corner k + 1), the mean of the midpoint rule and of the gap
+ * linear on the fan triangles, exact for quadratic gaps on parallelograms
+ * (contact.c); a gap linear over the face gives its centre's.  As the
+ * penalty's argument it is the face's weak
+ * non-penetration (a constant pressure per face, as mortar methods take
+ * it): a face crossed by the contact's edge is pressed by the overlap of
+ * its covered part less the gap of the rest, which moves smoothly with the
+ * mesh, where the centre's gap alone switches the face on where the edge
+ * passes its centre.  The samples must lie on the body's surface: corners
+ * averaged from face centres lie off a curved one by about h^2 curvature/8,
+ * which the penalty turns into a force error of that over the overlap.
+ * NG_ERR_INVALID (*mean_gap 0) for n < 3, non-finite input or a face of
+ * zero area.
+ */
+ng_status ng_contact_face_gap(int n, const double (*corners)[3],
+                              const double centre[3], double gap_centre,
+                              const double *gap_samples, double *mean_gap);
+
 #ifdef __cplusplus
 }
 #endif
