@@ -1298,40 +1298,56 @@ check_vtp_surfaces()
 # half a face, 0.25 mm; the explicit scheme's released faces ease off
 # gradually and may still carry a few Pa when D has converged); the block is
 # 20 mm deep, not a half-space: 5% on p0.
-check_partial_contact()
+# partial_contact_setup: partialContact's indenter and mesh, its 0/D kept as
+# D.orig; partial_contact_run name entry value: a run with the top's entry
+# set to value (log.name), printing "F iterations faces half-width a pmax p0"
+# (the force per thickness times t, the faces under pressure above 1e-3 of
+# the peak, half-width = faces w/2, Hertz's a and p0 for that force)
+partial_contact_setup()
 {
-    local scheme ok=0 summary="" peaks=""
     mkdir -p constant/triSurface
     make_indenter
     blockMesh > log.blockMesh 2>&1 || return 1
     cp 0/D D.orig
+}
+
+partial_contact_run()
+{
+    rm -rf 1 postProcessing
+    cp D.orig 0/D
+    foamDictionary -entry boundaryField.top.$2 -set $3 0/D > /dev/null
+    solidDisplacementFoam > log.$1 2>&1 || { tail -n 20 log.$1 1>&2; return 1; }
+    awk -v iters="$(grep -c 'Solving for Dx' log.$1)" 'NR > 1 {
+            p[NR] = $8; F += -$10*$13
+            if ($8 > pmax) pmax = $8
+        }
+        END {
+            for (i in p) if (p[i] > 1e-3*pmax) n++
+            E = 2e8; nu = 0.3; R = 0.05; t = 0.001; w = 0.0005
+            Es = E/(1 - nu*nu); P = F/t
+            a = sqrt(4*P*R/(3.141592653589793*Es)); p0 = 2*P/(3.141592653589793*a)
+            printf "%.10g %d %d %.10g %.10g %.10g %.10g\n", F, iters, n, n*w/2, a, pmax, p0
+        }' postProcessing/contact/1/top_faces.dat
+}
+
+check_partial_contact()
+{
+    local scheme ok=0 summary="" peaks="" figures line
+    partial_contact_setup || return 1
     for scheme in implicit explicit
     do
-        rm -rf 1 postProcessing
-        cp D.orig 0/D
-        foamDictionary -entry boundaryField.top.contactScheme -set $scheme 0/D > /dev/null
-        solidDisplacementFoam > log.$scheme 2>&1 || { tail -n 20 log.$scheme; return 1; }
-        local iters line
-        iters=$(grep -c 'Solving for Dx' log.$scheme)
-        line=$(awk -v iters=$iters -v scheme=$scheme 'NR > 1 {
-                p[NR] = $8; F += -$10*$13
-                if ($8 > pmax) pmax = $8
-            }
-            END {
-                for (i in p) if (p[i] > 1e-3*pmax) n++
-                E = 2e8; nu = 0.3; R = 0.05; t = 0.001; w = 0.0005
-                Es = E/(1 - nu*nu); P = F/t
-                a = sqrt(4*P*R/(3.141592653589793*Es)); p0 = 2*P/(3.141592653589793*a)
-                half = n*w/2
+        figures=$(partial_contact_run $scheme contactScheme $scheme) || return 1
+        line=$(echo "$figures" | awk -v scheme=$scheme '{
+                iters = $2; n = $3; half = $4; a = $5; pmax = $6; p0 = $7; w = 0.0005
                 printf "%s: %d outer iterations, %d faces in contact: half-width %.3f mm (Hertz %.3f), peak %.3f MPa (Hertz %.3f)\n", scheme, iters, n, 1000*half, 1000*a, pmax/1e6, p0/1e6
                 bad = iters >= 20000 || half < a - w/2 || half > a + w/2 || pmax < 0.95*p0 || pmax > 1.05*p0
                 exit bad
-            }' postProcessing/contact/1/top_faces.dat)
+            }')
         local status=$?
         echo "$line"
         [ $status = 0 ] || { echo "FAIL: $scheme"; ok=1; }
         summary="$summary $line;"
-        peaks="$peaks $(awk 'NR > 1 && $8 > p { p = $8 } END { printf "%.10g", p }' postProcessing/contact/1/top_faces.dat)"
+        peaks="$peaks $(echo "$figures" | awk '{ print $6 }')"
     done
     echo "$summary"
     echo "$peaks" | awk '{ d = ($1 - $2)/$1; if (d < 0) d = -d
@@ -1348,28 +1364,12 @@ check_partial_contact()
 # within 20% of its (measured the same, 208)
 check_face_mean_gap()
 {
-    local ev
-    mkdir -p constant/triSurface
-    make_indenter
-    blockMesh > log.blockMesh 2>&1 || return 1
-    cp 0/D D.orig
+    local ev figures
+    partial_contact_setup || return 1
     for ev in surface surfaceMean
     do
-        rm -rf 1 postProcessing
-        cp D.orig 0/D
-        foamDictionary -entry boundaryField.top.evaluateAt -set $ev 0/D > /dev/null
-        solidDisplacementFoam > log.$ev 2>&1 || { tail -n 20 log.$ev; return 1; }
-        awk -v ev=$ev -v iters="$(grep -c 'Solving for Dx' log.$ev)" 'NR > 1 {
-                p[NR] = $8; F += -$10*$13
-                if ($8 > pmax) pmax = $8
-            }
-            END {
-                for (i in p) if (p[i] > 1e-3*pmax) n++
-                E = 2e8; nu = 0.3; R = 0.05; t = 0.001; w = 0.0005
-                Es = E/(1 - nu*nu); P = F/t
-                a = sqrt(4*P*R/(3.141592653589793*Es)); p0 = 2*P/(3.141592653589793*a)
-                printf "%s %.10g %d %d %.6g %.6g %.6g %.6g\n", ev, F, iters, n, n*w/2, a, pmax, p0
-            }' postProcessing/contact/1/top_faces.dat >> figures
+        figures=$(partial_contact_run $ev evaluateAt $ev) || return 1
+        echo "$ev $figures" >> figures
     done
     awk '{ F[$1] = $2; it[$1] = $3; half[$1] = $5; a[$1] = $6; pmax[$1] = $7; p0[$1] = $8 }
         END {
