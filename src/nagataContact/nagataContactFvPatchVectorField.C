@@ -8,6 +8,7 @@
 #include "volFields.H"
 #include "pointFields.H"
 #include "volPointInterpolation.H"
+#include "syncTools.H"
 #include "Time.H"
 #include "boundBox.H"
 
@@ -191,7 +192,7 @@ Foam::nagataContactFvPatchVectorField::faceSamplePoints
     {
         samples = bodySurface().samples
         (
-            deformedPatchPoints(), centres,
+            patchDeformedPoints(), centres,
             ng_surface_get_config(surface().surface())->feature_angle
         );
     }
@@ -428,6 +429,37 @@ Foam::nagataContactFvPatchVectorField::bodySurface() const
         body_.reset(new nagataBodySurface(patch()));
     }
     return *body_;
+}
+
+
+// D at the patch points as volPointInterpolation takes a boundary point's
+// (the inverse-distance mean of the boundary face values around it, summed
+// over processors), from this patch's faces only: at the points inside the
+// patch it is volPointInterpolation's, at its outline it leaves out the
+// neighbouring patches' faces, and it interpolates no other point of the
+// mesh, which on every outer iteration would cost more than the contact
+Foam::tmp<Foam::pointField>
+Foam::nagataContactFvPatchVectorField::patchDeformedPoints() const
+{
+    const pointField& points = patch().patch().localPoints();
+    const labelListList& pointFaces = patch().patch().pointFaces();
+    const vectorField& Cf = patch().Cf();
+    vectorField sum(points.size(), Zero);
+    scalarField weights(points.size(), 0);
+    forAll(pointFaces, pi)
+    {
+        for (const label facei : pointFaces[pi])
+        {
+            const scalar w = 1/mag(points[pi] - Cf[facei]);
+            sum[pi] += w*(*this)[facei];
+            weights[pi] += w;
+        }
+    }
+    const polyMesh& mesh = patch().boundaryMesh().mesh();
+    const labelList& meshPoints = patch().patch().meshPoints();
+    syncTools::syncPointList(mesh, meshPoints, sum, plusEqOp<vector>(), vector::zero);
+    syncTools::syncPointList(mesh, meshPoints, weights, plusEqOp<scalar>(), scalar(0));
+    return points + sum/weights;
 }
 
 

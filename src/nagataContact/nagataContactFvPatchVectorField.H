@@ -409,6 +409,11 @@ private:
         //- Deformed patch points: local points plus D interpolated to them
         tmp<pointField> deformedPatchPoints() const;
 
+        //- The same from this patch's face values only (no other point of
+        //- the mesh interpolated; at the patch's outline the neighbouring
+        //- patches' faces left out): evaluateAt surfaceMean's samples
+        tmp<pointField> patchDeformedPoints() const;
+
         //- The body's points whose gaps the faces take: the deformed face
         //- centres, with evaluateAt surface moved onto the body's smoothed
         //- boundary (offsets computed at the first call of a time step)

@@ -1383,6 +1383,32 @@ check_face_mean_gap()
         }' figures
 }
 
+# evaluateAt surfaceMean in parallel: the pressed block of tests/scale
+# (20^3 cells, pressed 0.2 mm in 4 steps, frictionless) split in two at the
+# contact's centre (simple, x): its samples' point normals and point
+# displacements are summed over the ranks, so the force is the serial one
+# (1e-7 relative)
+check_face_mean_gap_parallel()
+{
+    local level=7
+    . "$top/tests/scale/pressedBlockCase.sh"
+    makeCase "$PWD/press" 20 0 0 > log.makeCase 2>&1 || { tail -n 20 log.makeCase; return 1; }
+    cd press || return 1
+    foamDictionary -entry boundaryField.top.evaluateAt -set surfaceMean 0/D > /dev/null
+    solidDisplacementFoam > log.serial 2>&1 || { tail -n 20 log.serial; return 1; }
+    tail -n 1 postProcessing/contact/0/top.dat > force.serial
+    rm -rf postProcessing [1-9]*
+    printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n' \
+        > system/decomposeParDict
+    decomposePar > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; return 1; }
+    mpirun -np 2 solidDisplacementFoam -parallel > log.parallel 2>&1 || { tail -n 20 log.parallel; return 1; }
+    tail -n 1 postProcessing/contact/0/top.dat > force.parallel
+    paste -d' ' force.serial force.parallel | awk '{ h = NF/2
+            d = sqrt(($5 - $(h + 5))^2 + ($6 - $(h + 6))^2 + ($7 - $(h + 7))^2); F = sqrt($5^2 + $6^2 + $7^2)
+            printf "surfaceMean, 20^3 block split at the contact centre, 2 ranks: Fn %.10g N, serial %.10g N (%.1e relative)\n", sqrt($(h + 5)^2 + $(h + 6)^2 + $(h + 7)^2), F, d/F
+            exit !(F > 10 && d <= 1e-7*F) }'
+}
+
 # Coulomb friction: a block 10 x 5 mm (20 x 10 cells, plane strain) pressed
 # 10 um onto a rigid plane, its top then dragged along x over 5 steps,
 # mu = 0.3.  Dragged by 1 mm: it slides, |Ft|/Fn = mu to 1% on the last
