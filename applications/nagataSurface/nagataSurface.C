@@ -267,8 +267,8 @@ static void reportSurface
         }
         Info<< (label(info.n_boundary_edges) > shown ? ", ..." : "")
             << "): points beyond an open boundary never count as"
-            << " penetrating, and a sheet is one-sided (a body must meet it"
-            << " from the side its normals face)";
+            << " penetrating, and an open surface is two-sided (contact is"
+            << " with the side a body is on)";
     }
     Info<< nl
         << "    crease edges   " << info.n_crease_edges

@@ -795,6 +795,11 @@ size_t ng_surface_bytes(const ng_surface *s)
         + s->n_normals*3*sizeof(double);
 }
 
+const double *ng_surface_point(const ng_surface *s, ng_index p)
+{
+    return s->points + 3*(size_t)p;
+}
+
 void ng_surface_triangle(const ng_surface *s, ng_index t, ng_index idx[3])
 {
     memcpy(idx, s->tris + 3*t, 3*sizeof *idx);

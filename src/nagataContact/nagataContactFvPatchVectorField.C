@@ -113,9 +113,27 @@ void Foam::nagataContactFvPatchVectorField::project
             }
         }
     }
+    // the face each evaluation point belongs to: centres, then samples
+    labelList pointFace(x.size(), -1);
+    if (!atPoints)
+    {
+        label i = 0;
+        const faceList& faces = patch().patch().localFaces();
+        forAll(faces, facei)
+        {
+            pointFace[i++] = facei;
+        }
+        forAll(faces, facei)
+        {
+            for (label k = 0; mean && k < faces[facei].size(); ++k)
+            {
+                pointFace[i++] = facei;
+            }
+        }
+    }
     scalarField g(x.size(), radius);
     vectorField m(x.size(), Zero);
-    projectPoints(x, exact, radius, g, m);
+    projectPoints(x, exact, pointFace, radius, g, m);
 
     const septernion motion = toolTransformation();
     const vectorField deformedCf(patch().Cf() + *this);
@@ -288,6 +306,7 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
 (
     const pointField& x,
     const boolList& exact,
+    const labelList& pointFace,
     const scalar radius,
     scalarField& g,
     vectorField& m
@@ -295,12 +314,15 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
 {
     const ng_surface* surf = surface().surface();
     const septernion motion = toolTransformation();
+    const bool open = openTool();
+    const vectorField nf(open ? patch().nf() : tmp<vectorField>(new vectorField()));
     if (warmPatch_.size() != x.size())
     {
         warmPatch_.setSize(x.size(), -1);
         lazy_.position.setSize(x.size(), Zero);
         lazy_.gap.setSize(x.size(), -1);
         lazy_.normal.setSize(x.size(), Zero);
+        lazy_.side.setSize(x.size(), 0);
     }
     summary_.projected = 0;
     summary_.newtonSum = 0;
@@ -343,12 +365,113 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
         }
         warmPatch_[i] = pr.patch;
         offEdge += pr.beyond_boundary && pr.distance < 0.2*radius;
-        g[i] = pr.gap;
-        lazy_.gap[i] = pr.gap;
-        lazy_.normal[i] = vector(pr.normal[0], pr.normal[1], pr.normal[2]);
-        m[i] = motion.r().transform(lazy_.normal[i]);
+        scalar gap = pr.gap;
+        vector normal(pr.normal[0], pr.normal[1], pr.normal[2]);
+        if (open && pointFace[i] >= 0 && !pr.beyond_boundary)
+        {
+            label& side = lazy_.side[i];
+            if (side == 0)
+            {
+                const label facei = pointFace[i];
+                side = sheetSide
+                (
+                    nf[facei], 2/patch().deltaCoeffs()[facei], gap,
+                    motion.r().transform(normal)
+                );
+            }
+            gap *= side;
+            normal *= side;
+        }
+        g[i] = gap;
+        lazy_.gap[i] = gap;
+        lazy_.normal[i] = normal;
+        m[i] = motion.r().transform(normal);
     }
     step_.offEdge = max(step_.offEdge, offEdge);
+}
+
+
+// Open: an edge of one triangle where the body can reach, which in a 2D
+// case is within the slab (a tube extruded across it, its ends open beyond
+// the slab, is closed to the body); taken where the tool stands at the
+// first call
+bool Foam::nagataContactFvPatchVectorField::openTool() const
+{
+    if (open_ >= 0)
+    {
+        return open_;
+    }
+    const ng_surface* s = surface().surface();
+    open_ = 0;
+    if (ng_surface_get_info(s)->n_boundary_edges == 0)
+    {
+        return open_;
+    }
+    const polyMesh& mesh = patch().boundaryMesh().mesh();
+    label d = -1;
+    for (direction k = 0; k < 3; ++k)
+    {
+        d = mesh.solutionD()[k] < 0 ? k : d;
+    }
+    const septernion motion = toolTransformation();
+    const boundBox& slab = mesh.bounds();
+    const scalar tol = 1e-9*max(mag(slab.span()), SMALL);
+    for (size_t t = 0; t < ng_surface_n_triangles(s) && !open_; ++t)
+    {
+        ng_index idx[3];
+        ng_surface_triangle(s, ng_index(t), idx);
+        for (int k = 0; k < 3 && !open_; ++k)
+        {
+            if (ng_surface_neighbour(s, ng_index(t), k, nullptr) >= 0)
+            {
+                continue;
+            }
+            if (d < 0)
+            {
+                open_ = 1;
+                break;
+            }
+            const double* a = ng_surface_point(s, idx[k]);
+            const double* b = ng_surface_point(s, idx[(k + 1) % 3]);
+            const scalar za = motion.transformPoint(point(a[0], a[1], a[2]))[d];
+            const scalar zb = motion.transformPoint(point(b[0], b[1], b[2]))[d];
+            const bool below = za < slab.min()[d] - tol && zb < slab.min()[d] - tol;
+            const bool above = za > slab.max()[d] + tol && zb > slab.max()[d] + tol;
+            open_ = !below && !above;
+        }
+    }
+    return open_;
+}
+
+
+// An open tool (a sheet, or a part of a skin) has no inside: a point behind
+// it has not gone through it, it is on the other side, and contact is with
+// the side the point is on.  A face is on the side its normals face (+1)
+// when its outward normal looks at them (n_f.m <= -1/2, as when it meets
+// the tool from there, overlapping already or not); on the other (-1) when
+// it looks the same way within a cell of the tool (it presses on the back,
+// or has just passed the sheet doing so); otherwise (beside a sheet, far on
+// either side) on the side its gap says.  Taken at a point's first
+// projection and again at each time step's for faces not in contact then;
+// points beyond the open boundary are never in contact and take no side
+Foam::label Foam::nagataContactFvPatchVectorField::sheetSide
+(
+    const vector& faceNormal,
+    const scalar h,
+    const scalar gap,
+    const vector& m
+)
+{
+    const scalar c = m & faceNormal;
+    if (c <= -0.5)
+    {
+        return 1;
+    }
+    if (c >= 0.5 && mag(gap) < h)
+    {
+        return -1;
+    }
+    return gap < 0 ? -1 : 1;
 }
 
 
@@ -544,6 +667,24 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
     printStepSummary();
     step_.seconds = 0;
     step_.offEdge = 0;
+    // the sides of an open tool are taken again for faces not in contact
+    // (the evaluation points are the centres, then any samples, face by face)
+    const faceList& faces = patch().patch().localFaces();
+    label point = 0;
+    for (label pass = 0; pass < 2 && point < lazy_.side.size(); ++pass)
+    {
+        forAll(faces, facei)
+        {
+            const label n = pass == 0 ? 1 : faces[facei].size();
+            for (label k = 0; k < n && point < lazy_.side.size(); ++k, ++point)
+            {
+                if (!state_.active[facei])
+                {
+                    lazy_.side[point] = 0;
+                }
+            }
+        }
+    }
     state_.commit();
     relaxation_.reset(settings_.relaxationFactor);
     step_.timeIndex = db().time().timeIndex();
@@ -888,7 +1029,7 @@ Foam::scalar Foam::nagataContactFvPatchVectorField::searchRadius()
 // - most faces within a cell of the surface do (touching or just in): the
 //   tool's normals face away from the body, and flipNormals is the cure
 //   (untold, a tool just touching gave zero force: penetration read as a
-//   gap); on an open surface, a sheet seen from behind;
+//   gap); an open tool never does, its sides are told apart (sheetSide);
 // - faces more than a cell deep do: the tool starts past its middle, and
 //   the contact would push them out through its far side (a block's top
 //   wrapped over a cylinder), which flipping does not cure: an error;
@@ -937,18 +1078,8 @@ void Foam::nagataContactFvPatchVectorField::warnStartingSide
     reduce(deepFront, sumOp<label>());
     reduce(deepest, maxOp<scalar>());
     const nagataRigidSurface& surf = surface();
-    const size_t openEdges = ng_surface_get_info(surf.surface())->n_boundary_edges;
     if (nearBack > 0 && 2*nearBack > near)
     {
-        OStringStream sheet;
-        if (openEdges > 0)
-        {
-            sheet
-                << ". (The surface is open, with " << label(openEdges)
-                << " open edges: a sheet is one-sided, and faces behind it"
-                << " count as penetrating; the body must meet it from the side"
-                << " its normals face)";
-        }
         WarningInFunction
             << "patch " << patch().name() << ": " << nearBack << " of the "
             << near << " faces within a cell of the surface " << surf.file()
@@ -956,7 +1087,7 @@ void Foam::nagataContactFvPatchVectorField::warnStartingSide
             << " of the body, as the face's own does): its normals face away"
             << " from the body, and contact reads as a gap. Set flipNormals "
             << (settings_.surfaceConfig.flip_normals ? "false" : "true")
-            << sheet.str().c_str() << endl;
+            << endl;
     }
     else if (deepBack > 0)
     {

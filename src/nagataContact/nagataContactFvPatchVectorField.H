@@ -81,7 +81,9 @@ Note
     patch;
     pointNormals equal is the paper's, file takes the file's own normals
     (OBJ vn, VTK NORMALS, VTP Normals); unless flipNormals is true, the gap
-    is positive on the side the surface's normals face.
+    is positive on the side the surface's normals face; an open tool (a
+    sheet, a strip, a plane: an edge of one triangle the body can reach)
+    is two-sided, contact is with the side each face is on (sheetSide).
 
     contactScheme implicit (nagataImplicitScheme): an active face is a
     Robin condition of the penalty in the tool's normal direction, through
@@ -260,16 +262,22 @@ private:
         //- the surface keywords; copies look it up again)
         mutable const nagataRigidSurface* surface_ = nullptr;
 
+        //- Whether the tool is open to the body (openTool; -1 not known)
+        mutable label open_ = -1;
+
         //- The patch each point was projected onto last (warm start)
         labelList warmPatch_;
 
         //- Where each evaluation point was last projected (tool frame),
-        //- its gap then (< 0: to be projected) and its normal (tool frame)
+        //- its gap then (< 0: to be projected) and its normal (tool frame);
+        //- on an open tool the side of it the point is on (sheetSide: +1
+        //- the side its normals face, -1 the other, 0 not yet known)
         struct lazyProjection
         {
             pointField position;
             scalarField gap;
             vectorField normal;
+            labelList side;
         };
         lazyProjection lazy_;
 
@@ -316,14 +324,32 @@ private:
         //- Project points x onto the surface: gap (radius where none is
         //- found), unit normal (global frame); points not exact whose last
         //- gap bounds them away from the tool keep a bound; counts the
-        //- projected
+        //- projected.  On an open tool a point of face pointFace[i] (-1:
+        //- none, as patch points are) takes the gap and normal of the side
+        //- it is on (sheetSide)
         void projectPoints
         (
             const pointField& x,
             const boolList& exact,
+            const labelList& pointFace,
             const scalar radius,
             scalarField& g,
             vectorField& m
+        );
+
+        //- Whether the tool has an open edge the body can reach (in 2D,
+        //- within the slab): its sides are then told apart (sheetSide)
+        bool openTool() const;
+
+        //- The side of an open tool a point of a face (outward normal
+        //- faceNormal, cell size h) is on, from its gap and the tool's
+        //- global normal m at its foot (the rule atop sheetSide)
+        static label sheetSide
+        (
+            const vector& faceNormal,
+            const scalar h,
+            const scalar gap,
+            const vector& m
         );
 
         //- The evaluation points whose gaps must be exact: of faces in

@@ -44,6 +44,16 @@ make_indenter()
         -v n=40 -v th0=250 -v th1=290 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
 }
 
+# make_ring_indenter: make_indenter's cylinder as a whole ring (closed across
+# the slab: its ends are open beyond it), normals facing its axis as the
+# strip's do
+make_ring_indenter()
+{
+    mkdir -p constant/triSurface
+    awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.05 -v cx=0 -v cy=0.0499 \
+        -v n=360 -v th0=0 -v th1=360 -v z0=-0.001 -v z1=0.002 > constant/triSurface/indenter.stl
+}
+
 # field_values file: every number of the internalField of an ASCII field
 # file, at the precision written (foamDictionary would round to 6 digits)
 field_values()
@@ -771,10 +781,10 @@ check_bad_input()
     expect surface missing.stl "keyword surface" "missing.stl" "does not exist"
     expect functions.contact.patches "(inner)" "patch inner" "not nagataContact"
     expect functions.contact.patches "(nowhere)" "nowhere" "no patch of the mesh"
-    # inverted normals: the indenter of partialContact without flipNormals
+    # inverted normals: partialContact with its indenter a closed ring (an
+    # open one is two-sided), without flipNormals
     cd .. && cp -r "$top/tests/cases/partialContact" flipped && cd flipped
-    mkdir -p constant/triSurface
-    make_indenter
+    make_ring_indenter
     foamDictionary -entry boundaryField.top.flipNormals -set false 0/D > /dev/null
     foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
     blockMesh > log.blockMesh 2>&1
@@ -1069,10 +1079,11 @@ check_two_dimensional_tool()
 # Where faces start against the tool, told apart at the first iteration
 # (the old warning said "set flipNormals true" for every deep start):
 # - partialContact as it is (0.1 mm in, normals right): nothing;
-# - its indenter's normals inverted: "see its back ... Set flipNormals true";
-# - the friction block on its plane, touching, the plane's normals inverted:
-#   the same warning (before: silent, zero force, and the block pushed
-#   through the plane used all 20000 outer iterations of each step);
+# - its indenter (open) and the friction block's plane (open), their normals
+#   facing away from the body: no warning and the same force (open tools
+#   are two-sided; before, "see its back ... Set flipNormals");
+# - a closed ring in the indenter's place, its normals facing away:
+#   "see its back ... Set flipNormals true";
 # - a full 5 mm cylinder whose centre is 1 mm inside the block: stops, "the
 #   tool starts past its middle ... move it in", no flipNormals advice;
 # - the plane moved 2 cells up into the block: "start more than a cell deep
@@ -1089,19 +1100,42 @@ check_starting_side()
     cd ..
     fresh inverted partialContact && make_indenter
     foamDictionary -entry boundaryField.top.flipNormals -set false 0/D > /dev/null
-    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
     solve
-    grep -A4 'see its back' log.solver | tr -s ' \n' ' ' | grep -q 'Set flipNormals true' \
-        || { echo "FAIL: inverted indenter: no 'see its back ... Set flipNormals true'"; ok=1; }
+    ! grep -q 'Set flipNormals' log.solver || { echo "FAIL: the open indenter facing away was told to flip normals"; ok=1; }
+    cd ..
+    fresh planeRight frictionSliding
+    sed -i "s/DRAG/0/" 0/D
+    foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    solve
     cd ..
     fresh plane frictionSliding
     sed -i "s/DRAG/0/" 0/D
     foamDictionary -entry boundaryField.bottom.flipNormals -set true 0/D > /dev/null
     foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+    solve
+    ! grep -q 'Set flipNormals' log.solver || { echo "FAIL: the open plane facing away was told to flip normals"; ok=1; }
+    cd ..
+    # open tools are two-sided: facing away from the body, the same force
+    local fr fi pr pi
+    fr=$(awk '!/^#/ { f = sqrt($5^2 + $6^2 + $7^2) } END { printf "%.12g", f }' right/postProcessing/contact/0/top.dat)
+    fi=$(awk '!/^#/ { f = sqrt($5^2 + $6^2 + $7^2) } END { printf "%.12g", f }' inverted/postProcessing/contact/0/top.dat)
+    pr=$(awk '!/^#/ { f = sqrt($5^2 + $6^2 + $7^2) } END { printf "%.12g", f }' planeRight/postProcessing/contact/0/bottom.dat)
+    pi=$(awk '!/^#/ { f = sqrt($5^2 + $6^2 + $7^2) } END { printf "%.12g", f }' plane/postProcessing/contact/0/bottom.dat)
+    awk -v fr="$fr" -v fi="$fi" -v pr="$pr" -v pi="$pi" 'BEGIN {
+        d1 = (fi - fr)/fr; if (d1 < 0) d1 = -d1; d2 = (pi - pr)/pr; if (d2 < 0) d2 = -d2
+        printf "open tools facing away: indenter Fn %.10g against %.10g (%.1e), plane %.10g against %.10g (%.1e)\n", fi, fr, d1, pi, pr, d2
+        exit !(fr > 1 && pr > 1 && d1 <= 1e-9 && d2 <= 1e-9) }' || ok=1
+    # a closed tool facing away, touching: "see its back ... Set flipNormals
+    # true" (before the open tools were two-sided the plane above warned
+    # so; silent, it gave zero force and used all 20000 outer iterations of
+    # each step)
+    fresh ring partialContact
+    make_ring_indenter
+    foamDictionary -entry boundaryField.top.flipNormals -set false 0/D > /dev/null
     foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
     solve
-    grep -A6 'see its back' log.solver | tr -s ' \n' ' ' | grep -q 'Set flipNormals false.*open, with 4 open edges' \
-        || { echo "FAIL: inverted plane: no 'see its back ... Set flipNormals false' naming its open edges"; ok=1; }
+    grep -A4 'see its back' log.solver | tr -s ' \n' ' ' | grep -q 'Set flipNormals true' \
+        || { echo "FAIL: inverted ring: no 'see its back ... Set flipNormals true'"; ok=1; }
     cd ..
     fresh deep partialContact
     awk -f "$top/tutorials/compressedTube/makeTubeSurface" -v R=0.005 -v cx=0 -v cy=-0.001 \
@@ -1134,7 +1168,7 @@ check_starting_side()
     [ "$(grep -c 'off the tool.s edge' log.solver)" = 1 ] \
         || { echo "FAIL: the narrow indenter: $(grep -c 'off the tool.s edge' log.solver) 'off the tool's edge' warnings, expected 1"; ok=1; }
     cd ..
-    [ "$ok" = 0 ] && echo "right: silent; narrow indenter: off its edge; inverted indenter and plane: $(grep -m1 -A1 'see its back' plane/log.solver | tr -s ' \n' ' ' | cut -c1-120)...; deep cylinder: past its middle; raised plane: deep behind"
+    [ "$ok" = 0 ] && echo "right: silent; narrow indenter: off its edge; open indenter and plane facing away: the same force; inverted ring: $(grep -m1 -A1 'see its back' ring/log.solver | tr -s ' \n' ' ' | cut -c1-120)...; deep cylinder: past its middle; raised plane: deep behind"
     return $ok
 }
 
@@ -1409,6 +1443,66 @@ check_face_mean_gap_parallel()
             exit !(F > 10 && d <= 1e-7*F) }'
 }
 
+# strip_stl name x0 y0 x1 y1: an ASCII STL strip from (x0, y0) to (x1, y1) mm
+# in the x-y plane, extruded over z = -0.5..1.5 mm (across partialContact's
+# slab), its normal the strip's direction crossed with z (turned by -90
+# degrees about z)
+strip_stl()
+{
+    awk -v name="$1" -v x0="$2" -v y0="$3" -v x1="$4" -v y1="$5" 'BEGIN {
+        s = 0.001; za = -0.5*s; zb = 1.5*s; x0 *= s; y0 *= s; x1 *= s; y1 *= s
+        print "solid " name
+        tri(x0, y0, za, x1, y1, za, x1, y1, zb); tri(x0, y0, za, x1, y1, zb, x0, y0, zb)
+        print "endsolid " name
+    }
+    function tri(ax, ay, az, bx, by, bz, cx, cy, cz) {
+        print "facet normal 0 0 0"; print "outer loop"
+        printf "vertex %.10g %.10g %.10g\nvertex %.10g %.10g %.10g\nvertex %.10g %.10g %.10g\n", ax, ay, az, bx, by, bz, cx, cy, cz
+        print "endloop"; print "endfacet"
+    }'
+}
+
+# Open tools are two-sided: contact is with the side a face is on.  On
+# partialContact's block (top at y = 0, faces 0.5 mm), one static step:
+# - a flat sheet 0.05 mm deep, x in [-5, 5] mm, normals facing the body
+#   (down) and facing away (up): the same force (1e-9 relative), and no
+#   flipNormals warning for the one facing away (before: zero force and the
+#   warning);
+# - a vertical blade at x = 0.1 mm, its edge 0.25 mm into the block, normals
+#   along +x: the faces beside it on its back are not in contact (before:
+#   4 back faces penetrated by their distance, 407 N), nor those in front;
+#   no face is active and the force is zero.
+check_open_sheets()
+{
+    local tool ok=0
+    mkdir -p constant/triSurface
+    strip_stl down -5 -0.05 5 -0.05 > constant/triSurface/down.stl
+    strip_stl up 5 -0.05 -5 -0.05 > constant/triSurface/up.stl
+    strip_stl blade 0.1 -0.25 0.1 5 > constant/triSurface/blade.stl
+    blockMesh > log.blockMesh 2>&1 || return 1
+    cp 0/D D.orig
+    for tool in down up blade
+    do
+        rm -rf 1 postProcessing
+        cp D.orig 0/D
+        foamDictionary -entry boundaryField.top.surface -set $tool.stl 0/D > /dev/null
+        foamDictionary -entry boundaryField.top.flipNormals -set false 0/D > /dev/null
+        solidDisplacementFoam > log.$tool 2>&1 || { tail -n 20 log.$tool; return 1; }
+        awk -v t=$tool '!/^#/ { f = sqrt($5^2 + $6^2 + $7^2) } END { printf "%s %.12g\n", t, f }' \
+            postProcessing/contact/0/top.dat >> forces
+        grep "^nagataContact top: active" log.$tool | tail -n 1 | sed 's/,.*//' | awk -v t=$tool '{ print t, $4 }' >> active
+    done
+    ! grep -q "Set flipNormals" log.up || { echo "FAIL: the sheet facing away still asks for flipNormals"; ok=1; }
+    awk 'FILENAME ~ /forces/ { f[$1] = $2; next } { a[$1] = $2 }
+        END {
+            d = (f["up"] - f["down"])/f["down"]; if (d < 0) d = -d
+            printf "flat sheet 0.05 mm deep: Fn %.10g N facing the body, %.10g N facing away (%.1e apart); blade beside the faces: Fn %.3g N, active %s\n", \
+                f["down"], f["up"], d, f["blade"], a["blade"]
+            exit !(f["down"] > 1 && d <= 1e-9 && f["blade"] == 0 && a["blade"] == "0/80")
+        }' forces active || ok=1
+    return $ok
+}
+
 # Coulomb friction: a block 10 x 5 mm (20 x 10 cells, plane strain) pressed
 # 10 um onto a rigid plane, its top then dragged along x over 5 steps,
 # mu = 0.3.  Dragged by 1 mm: it slides, |Ft|/Fn = mu to 1% on the last
@@ -1561,7 +1655,7 @@ check_nagata_surface()
         || { tail -n 20 log.nagataSurface; return 1; }
     [ -s tube_smoothed.vtk ] && [ -s tube_smoothed.stl ] || { echo "no VTK/STL written"; return 1; }
     # the strip's open edges: counted, the first three named, what they mean
-    grep -q 'open edges     28 ((.*), \.\.\.): points beyond an open boundary never count as penetrating, and a sheet is one-sided' log.nagataSurface \
+    grep -q 'open edges     28 ((.*), \.\.\.): points beyond an open boundary never count as penetrating, and an open surface is two-sided' log.nagataSurface \
         || { echo "FAIL: the open edges are not named"; grep 'open edges' log.nagataSurface; return 1; }
     local d
     d=$(sed -n 's/.*distance: max \([^,]*\),.*/\1/p' log.nagataSurface)

@@ -175,6 +175,9 @@ const ng_surface_info *ng_surface_get_info(const ng_surface *surface);
 /* Bytes held by the surface, hierarchy included. */
 size_t ng_surface_bytes(const ng_surface *surface);
 
+/* Coordinates of point p (3 doubles, the surface's own). */
+const double *ng_surface_point(const ng_surface *surface, ng_index p);
+
 /* Point index triple of triangle t. */
 void ng_surface_triangle(const ng_surface *surface, ng_index t, ng_index idx[3]);
 
