@@ -485,3 +485,54 @@ check_finite_strain_restart_parallel()
     [ "$ok" = 0 ] && echo "restart from step 5 of 10: D $dD, sigma $dS (limits 1e-12); 2 ranks: D $pD, sigma $pS of the serial (limits 1e-9)"
     return $ok
 }
+
+# A load step too large for the mesh: the finite-strain block's right side
+# pushed 1.2 of its length in one step (left and bottom symmetry planes, top
+# free) inverts every cell at the first outer iteration (F_xx = -0.2); the
+# error gives the fraction of the step that keeps det(F) above half of its
+# start, 1/(2 x 1.2) = 0.417 by det(F) linear (measured 0.411, the graded
+# cells' lateral stretch).  The outer iterations of a step that large still
+# overshoot (measured: min det(F) -2.6 at deltaT 0.411), and the error
+# then gives a smaller step again: following its advice, the first step
+# runs within 3 tries (measured 2: deltaT 0.411, 0.0567)
+check_finite_strain_step_estimate()
+{
+    local p
+    for p in left bottom
+    do
+        sed -i "/^    $p\$/,/}/ s/type patch;/type symmetryPlane;/" system/blockMeshDict
+    done
+    fs_block_mesh || return 1
+    cat > 0/D <<'EOD'
+FoamFile { version 2.0; format ascii; class volVectorField; object D; }
+dimensions [0 1 0 0 0 0 0];
+internalField uniform (0 0 0);
+boundaryField
+{
+    "(left|bottom)" { type symmetryPlane; }
+    right { type uniformFixedValue; uniformValue table ((0 (0 0 0)) (1 (-1.2 0 0))); value uniform (0 0 0); }
+    top { type tractionDisplacement; traction uniform (0 0 0); pressure uniform 0; value uniform (0 0 0); }
+    frontAndBack { type empty; }
+}
+EOD
+    local dt=1 tries=0 s first="" list=""
+    while [ "$tries" -lt 4 ]
+    do
+        foamDictionary -entry deltaT -set "$dt" system/controlDict > /dev/null
+        foamDictionary -entry endTime -set "$dt" system/controlDict > /dev/null
+        rm -rf [1-9]* 0.[0-9]*
+        if finiteStrainDisplacementFoam > log.try$tries 2>&1
+        then
+            break
+        fi
+        expect_fatal log.try$tries 1 "deltaT $dt" "inverted cells" "of this step's" "keeps det(F) above half" || return 1
+        s=$(tr -s ' \n' ' ' < log.try$tries | sed -n "s/.*by this iterate, about \([0-9.e+-]*\) of this step's.*/\1/p")
+        [ -n "$first" ] || first="$s"
+        dt=$(tr -s ' \n' ' ' < log.try$tries | sed -n "s/.* of this step's, deltaT \([0-9.e+-]*\) .*/\1/p")
+        list="$list $dt"
+        tries=$((tries + 1))
+    done
+    awk -v s="$first" -v tries="$tries" -v list="$list" 'BEGIN { e = 1/(2*1.2); d = (s - e)/e; if (d < 0) d = -d
+        printf "the 1.2 push in one step: inverted; first estimate %s of the step (linear det(F): %.4f, %.1e off); advised deltaT:%s; the first step ran after %d tries\n", s, e, d, list, tries
+        exit !(d < 0.05 && tries >= 1 && tries <= 3) }'
+}

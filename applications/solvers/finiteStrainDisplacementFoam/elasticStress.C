@@ -200,6 +200,16 @@ void Foam::elasticStress::correctNeoHookean(const volTensorField& gradD)
     label inverted = 0;
     scalar minJ = GREAT;
     scalar J = 1;
+    const label timeIndex = gradD.mesh().time().timeIndex();
+    if (lastJ_.size() != gradD.size())
+    {
+        lastJ_.setSize(gradD.size(), 1);
+    }
+    if (timeIndex != stepIndex_)
+    {
+        stepJ_ = lastJ_;
+        stepIndex_ = timeIndex;
+    }
 
     forAll(gradD, celli)
     {
@@ -215,6 +225,7 @@ void Foam::elasticStress::correctNeoHookean(const volTensorField& gradD)
             ++inverted;
         }
         minJ = min(minJ, J);
+        lastJ_[celli] = J;
     }
 
     // Every patch from its own grad(D); constraint and coupled patches are
@@ -243,14 +254,39 @@ void Foam::elasticStress::correctNeoHookean(const volTensorField& gradD)
     reduce(minJ, minOp<scalar>());
     if (inverted)
     {
+        const scalar s = safeStepFraction();
+        const scalar deltaT = gradD.mesh().time().deltaTValue();
         FatalErrorInFunction
             << "model " << modelTypeNames[model_] << ": " << inverted
             << " inverted cells"
             << " (det(F) <= 0, min " << minJ << ") at time "
             << gradD.mesh().time().timeName()
-            << "; use smaller load increments (deltaT)"
+            << "; use smaller load increments (deltaT): by this iterate,"
+            << " about " << s << " of this step's, deltaT " << s*deltaT
+            << " for a load proportional to time, keeps det(F) above half"
+            << " its value at the step's start in every cell (det(F) taken"
+            << " linear in the increment; the outer iterations may still"
+            << " overshoot, and a smaller step then says so again)"
             << exit(FatalError);
     }
+}
+
+
+// With J0 a cell's det(F) at the step's start and J now, the increment
+// scaled by s gives about J0 + s (J - J0); above J0/2 while
+// s < J0/(2 (J0 - J)) in every cell whose det(F) fell
+Foam::scalar Foam::elasticStress::safeStepFraction() const
+{
+    scalar s = 1;
+    forAll(lastJ_, celli)
+    {
+        const scalar J0 = stepJ_[celli], J = lastJ_[celli];
+        if (J < J0 && J0 > 0)
+        {
+            s = min(s, J0/(2*(J0 - J)));
+        }
+    }
+    return returnReduce(s, minOp<scalar>());
 }
 
 

@@ -90,11 +90,22 @@ private:
         autoPtr<volTensorField> PDPtr_;
         autoPtr<volSymmTensorField> cauchyDPtr_;
 
+        //- neoHookean: det(F) per cell at the latest evaluation and at the
+        //  start of time step stepIndex_ (the step-size estimate)
+        scalarField lastJ_;
+        scalarField stepJ_;
+        label stepIndex_ = -1;
+
 
     // Private Member Functions
 
         //- Neo-Hookean PD and Cauchy stress from gradD
         void correctNeoHookean(const volTensorField& gradD);
+
+        //- The fraction of this step's load increment that would keep
+        //  det(F) above half its value at the step's start in every cell
+        //  (det(F) taken linear in the increment)
+        scalar safeStepFraction() const;
 
 
 public:
