@@ -1503,6 +1503,71 @@ check_open_sheets()
     return $ok
 }
 
+# OpenFOAM's mixer stirrer (mixerVessel, 116 open edges: its six blades are
+# sheets) pressed 0.25 mm into a block under one blade (x = 0, y from 65 to
+# 165 mm, its lower edge at z = 50 mm; faces 2.5 mm): the block's faces
+# beside the blade are on its two sides, none penetrates, and the run ends
+# with no face in contact and zero force.  Before the open tools were
+# two-sided, 138 faces behind the blades read as more than a cell deep and
+# the run stopped ("the tool starts past its middle"); earlier still, the
+# issue measured 85 kN
+check_stirrer_press()
+{
+    mkdir -p system constant/triSurface 0
+    cp "$top/build/OpenFOAM-v1912/tutorials/multiphase/interFoam/RAS/mixerVesselAMI/constant/triSurface/stirrer.stl" \
+        constant/triSurface/ || return 1
+    cp "$top/tests/cases/frictionSliding/system/fvSchemes" system/
+    cp "$top/tests/cases/frictionSliding/constant/mechanicalProperties" \
+       "$top/tests/cases/frictionSliding/constant/thermalProperties" constant/
+    cat > system/blockMeshDict <<'EOB'
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+vertices ( (-0.02 0.05 0.03) (0.02 0.05 0.03) (0.02 0.18 0.03) (-0.02 0.18 0.03) (-0.02 0.05 0.05) (0.02 0.05 0.05) (0.02 0.18 0.05) (-0.02 0.18 0.05) );
+blocks ( hex (0 1 2 3 4 5 6 7) (16 52 8) simpleGrading (1 1 1) );
+boundary
+(
+    bottom { type patch; faces ((0 3 2 1)); }
+    top { type patch; faces ((4 5 6 7)); }
+    sides { type patch; faces ((0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7)); }
+);
+EOB
+    cat > system/controlDict <<'EOB'
+FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
+application     solidDisplacementFoam;
+libs            ("libnagataContact.so");
+startFrom       startTime; startTime 0; stopAt endTime; endTime 1; deltaT 1;
+writeControl    timeStep; writeInterval 1; runTimeModifiable false;
+functions { contact { type nagataContactForces; libs ("libnagataContact.so"); patches (top); writeFields false; } }
+EOB
+    cat > system/fvSolution <<'EOB'
+FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }
+solvers { "D|T" { solver GAMG; tolerance 1e-9; relTol 0.1; smoother GaussSeidel; } }
+stressAnalysis { compactNormalStress yes; nCorrectors 3000; D 1e-6; }
+EOB
+    printf '(\n(0 ((0 0 0) (0 0 0)))\n(1 ((0 0 -0.00025) (0 0 0)))\n)\n' > constant/toolMotion
+    cat > 0/D <<'EOB'
+FoamFile { version 2.0; format ascii; class volVectorField; object D; }
+dimensions [0 1 0 0 0 0 0];
+internalField uniform (0 0 0);
+boundaryField
+{
+    bottom { type fixedValue; value uniform (0 0 0); }
+    top
+    {
+        type            nagataContact;
+        surface         stirrer.stl;
+        surfaceMotion { solidBodyMotionFunction tabulated6DoFMotion; CofG (0 0 0); timeDataFileName "$FOAM_CASE/constant/toolMotion"; }
+        value           uniform (0 0 0);
+    }
+    sides { type tractionDisplacement; traction uniform (0 0 0); pressure uniform 0; value uniform (0 0 0); }
+}
+EOB
+    blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; return 1; }
+    solidDisplacementFoam > log.solver 2>&1 || { echo "FAIL: the run stopped:"; grep -A3 "FATAL" log.solver; return 1; }
+    grep "^nagataContact top: active" log.solver | tail -n 1 | tr -d ',' | awk '{
+        printf "stirrer pressed 0.25 mm under a blade: active %s, Fn %s N\n", $4, $9
+        exit !($4 == "0/832" && $9 == 0) }'
+}
+
 # Coulomb friction: a block 10 x 5 mm (20 x 10 cells, plane strain) pressed
 # 10 um onto a rigid plane, its top then dragged along x over 5 steps,
 # mu = 0.3.  Dragged by 1 mm: it slides, |Ft|/Fn = mu to 1% on the last
