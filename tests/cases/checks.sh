@@ -1503,15 +1503,11 @@ check_open_sheets()
     return $ok
 }
 
-# OpenFOAM's mixer stirrer (mixerVessel, 116 open edges: its six blades are
-# sheets) pressed 0.25 mm into a block under one blade (x = 0, y from 65 to
-# 165 mm, its lower edge at z = 50 mm; faces 2.5 mm): the block's faces
-# beside the blade are on its two sides, none penetrates, and the run ends
-# with no face in contact and zero force.  Before the open tools were
-# two-sided, 138 faces behind the blades read as more than a cell deep and
-# the run stopped ("the tool starts past its middle"); earlier still, the
-# issue measured 85 kN
-check_stirrer_press()
+# stirrer_case patch "vertices" "cells" "faces of the other patches": a
+# block case pressed by the mixer stirrer (OpenFOAM's mixerVessel surface),
+# the tool moved by constant/toolMotion, the patch named in contact, held
+# and sides as given, one step
+stirrer_case()
 {
     mkdir -p system constant/triSurface 0
     cp "$top/build/OpenFOAM-v1912/tutorials/multiphase/interFoam/RAS/mixerVesselAMI/constant/triSurface/stirrer.stl" \
@@ -1519,53 +1515,98 @@ check_stirrer_press()
     cp "$top/tests/cases/frictionSliding/system/fvSchemes" system/
     cp "$top/tests/cases/frictionSliding/constant/mechanicalProperties" \
        "$top/tests/cases/frictionSliding/constant/thermalProperties" constant/
-    cat > system/blockMeshDict <<'EOB'
+    cat > system/blockMeshDict <<EOB
 FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
-vertices ( (-0.02 0.05 0.03) (0.02 0.05 0.03) (0.02 0.18 0.03) (-0.02 0.18 0.03) (-0.02 0.05 0.05) (0.02 0.05 0.05) (0.02 0.18 0.05) (-0.02 0.18 0.05) );
-blocks ( hex (0 1 2 3 4 5 6 7) (16 52 8) simpleGrading (1 1 1) );
-boundary
-(
-    bottom { type patch; faces ((0 3 2 1)); }
-    top { type patch; faces ((4 5 6 7)); }
-    sides { type patch; faces ((0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7)); }
-);
+vertices ( $2 );
+blocks ( hex (0 1 2 3 4 5 6 7) ($3) simpleGrading (1 1 1) );
+boundary ( $4 );
 EOB
-    cat > system/controlDict <<'EOB'
+    cat > system/controlDict <<EOB
 FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
 application     solidDisplacementFoam;
 libs            ("libnagataContact.so");
 startFrom       startTime; startTime 0; stopAt endTime; endTime 1; deltaT 1;
 writeControl    timeStep; writeInterval 1; runTimeModifiable false;
-functions { contact { type nagataContactForces; libs ("libnagataContact.so"); patches (top); writeFields false; } }
+functions { contact { type nagataContactForces; libs ("libnagataContact.so"); patches ($1); writeFields false; } }
 EOB
     cat > system/fvSolution <<'EOB'
 FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }
 solvers { "D|T" { solver GAMG; tolerance 1e-9; relTol 0.1; smoother GaussSeidel; } }
 stressAnalysis { compactNormalStress yes; nCorrectors 3000; D 1e-6; }
 EOB
-    printf '(\n(0 ((0 0 0) (0 0 0)))\n(1 ((0 0 -0.00025) (0 0 0)))\n)\n' > constant/toolMotion
-    cat > 0/D <<'EOB'
+    blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; return 1; }
+}
+
+# stirrer_run patch tool: 0/D with the tool on the patch, held and sides as
+# stirrer_case's, run (log.tool); prints the step's log line and the force
+# from the function object's file (12 digits)
+stirrer_run()
+{
+    cat > 0/D <<EOB
 FoamFile { version 2.0; format ascii; class volVectorField; object D; }
 dimensions [0 1 0 0 0 0 0];
 internalField uniform (0 0 0);
 boundaryField
 {
-    bottom { type fixedValue; value uniform (0 0 0); }
-    top
+    held { type fixedValue; value uniform (0 0 0); }
+    $1
     {
         type            nagataContact;
-        surface         stirrer.stl;
-        surfaceMotion { solidBodyMotionFunction tabulated6DoFMotion; CofG (0 0 0); timeDataFileName "$FOAM_CASE/constant/toolMotion"; }
+        surface         $2.stl;
+        surfaceMotion { solidBodyMotionFunction tabulated6DoFMotion; CofG (0 0 0); timeDataFileName "\$FOAM_CASE/constant/toolMotion"; }
         value           uniform (0 0 0);
     }
     sides { type tractionDisplacement; traction uniform (0 0 0); pressure uniform 0; value uniform (0 0 0); }
 }
 EOB
-    blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; return 1; }
-    solidDisplacementFoam > log.solver 2>&1 || { echo "FAIL: the run stopped:"; grep -A3 "FATAL" log.solver; return 1; }
-    grep "^nagataContact top: active" log.solver | tail -n 1 | tr -d ',' | awk '{
-        printf "stirrer pressed 0.25 mm under a blade: active %s, Fn %s N\n", $4, $9
-        exit !($4 == "0/832" && $9 == 0) }'
+    rm -rf 1 postProcessing
+    solidDisplacementFoam > log.$2 2>&1 || { echo "FAIL: the run with $2 stopped:" 1>&2; grep -A3 "FATAL" log.$2 1>&2; return 1; }
+    echo "$(grep "^nagataContact $1: active" log.$2 | tail -n 1 | tr -d ',') $(awk '!/^#/ { f = sqrt($5^2 + $6^2 + $7^2) } END { printf "%.12g", f }' postProcessing/contact/0/$1.dat)"
+}
+
+# OpenFOAM's mixer stirrer (116 open edges: its six blades are sheets, one
+# of them the plane x = 0, y from 65 to 165 mm, z from 50 to 110 mm, its
+# normals along +x):
+# - pressed 0.25 mm into a block under that blade (faces 2.5 mm), edge
+#   first: the faces beside it are on its two sides, none penetrates, the
+#   run ends with no face in contact and zero force (before the open tools
+#   were two-sided, 138 faces behind the blades read as more than a cell
+#   deep and the run stopped, "the tool starts past its middle"; earlier,
+#   the issue measured 85 kN);
+# - a block beside the blade, on its back (x < 0, beyond the disk), the
+#   stirrer moved 0.25 mm into it: the blade's back presses the block's
+#   face as the blade thickened to a closed 1 mm plate does (1e-6; measured
+#   equal to 12 digits; before, the block passed through the sheet with no
+#   force)
+check_stirrer_press()
+{
+    local line sheet plate
+    mkdir under && cd under || return 1
+    stirrer_case top "(-0.02 0.05 0.03) (0.02 0.05 0.03) (0.02 0.18 0.03) (-0.02 0.18 0.03) (-0.02 0.05 0.05) (0.02 0.05 0.05) (0.02 0.18 0.05) (-0.02 0.18 0.05)" \
+        "16 52 8" "held { type patch; faces ((0 3 2 1)); } top { type patch; faces ((4 5 6 7)); } sides { type patch; faces ((0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7)); }" || return 1
+    printf '(\n(0 ((0 0 0) (0 0 0)))\n(1 ((0 0 -0.00025) (0 0 0)))\n)\n' > constant/toolMotion
+    line=$(stirrer_run top stirrer) || return 1
+    echo "$line" | awk '{ printf "stirrer pressed 0.25 mm under a blade: active %s, Fn %s N\n", $4, $9
+        exit !($4 == "0/832" && $9 == 0) }' || return 1
+    cd .. && mkdir beside && cd beside || return 1
+    stirrer_case face "(-0.02 0.105 0.055) (0 0.105 0.055) (0 0.165 0.055) (-0.02 0.165 0.055) (-0.02 0.105 0.105) (0 0.105 0.105) (0 0.165 0.105) (-0.02 0.165 0.105)" \
+        "8 24 20" "held { type patch; faces ((0 4 7 3)); } face { type patch; faces ((1 2 6 5)); } sides { type patch; faces ((0 3 2 1) (4 5 6 7) (0 1 5 4) (3 7 6 2)); }" || return 1
+    printf '(\n(0 ((0 0 0) (0 0 0)))\n(1 ((-0.00025 0 0) (0 0 0)))\n)\n' > constant/toolMotion
+    # the blade thickened on its +x side to a closed plate, normals outward
+    awk 'BEGIN { x0 = 0; x1 = 0.001; y0 = 0.065; y1 = 0.165; z0 = 0.05; z1 = 0.11
+        print "solid plate"
+        quad(x0,y0,z0, x0,y0,z1, x0,y1,z1, x0,y1,z0); quad(x1,y0,z0, x1,y1,z0, x1,y1,z1, x1,y0,z1)
+        quad(x0,y0,z0, x1,y0,z0, x1,y0,z1, x0,y0,z1); quad(x0,y1,z0, x0,y1,z1, x1,y1,z1, x1,y1,z0)
+        quad(x0,y0,z0, x0,y1,z0, x1,y1,z0, x1,y0,z0); quad(x0,y0,z1, x1,y0,z1, x1,y1,z1, x0,y1,z1)
+        print "endsolid plate" }
+        function tri(ax,ay,az,bx,by,bz,cx,cy,cz) { print "facet normal 0 0 0\nouter loop"; printf "vertex %.10g %.10g %.10g\nvertex %.10g %.10g %.10g\nvertex %.10g %.10g %.10g\n", ax,ay,az,bx,by,bz,cx,cy,cz; print "endloop\nendfacet" }
+        function quad(ax,ay,az,bx,by,bz,cx,cy,cz,dx,dy,dz) { tri(ax,ay,az,bx,by,bz,cx,cy,cz); tri(ax,ay,az,cx,cy,cz,dx,dy,dz) }' \
+        > constant/triSurface/plate.stl
+    sheet=$(stirrer_run face stirrer) || return 1
+    plate=$(stirrer_run face plate) || return 1
+    echo "$sheet $plate" | awk '{ n = NF/2; fs = $n; fp = $NF; d = (fs - fp)/fp; if (d < 0) d = -d
+        printf "a block beside the blade, on its back, pressed 0.25 mm: sheet Fn %s N (active %s), the 1 mm plate %s N (active %s): %.1e apart\n", fs, $4, fp, $(n + 4), d
+        exit !(fp > 1000 && d <= 1e-6) }'
 }
 
 # Coulomb friction: a block 10 x 5 mm (20 x 10 cells, plane strain) pressed
