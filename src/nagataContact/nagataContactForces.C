@@ -4,6 +4,7 @@
 
 #include "nagataContactForces.H"
 #include "nagataContactFvPatchVectorField.H"
+#include "nagataKeywords.H"
 #include "volFields.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volPointInterpolation.H"
@@ -319,13 +320,7 @@ bool Foam::functionObjects::nagataContactForces::read(const dictionary& dict)
     patchNames_ = dict.getOrDefault<wordRes>("patches", wordRes());
     writeFields_ = dict.getOrDefault<bool>("writeFields", false);
     writeVTK_ = dict.getOrDefault<bool>("writeVTK", false);
-    vtkRefine_ = dict.getOrDefault<label>("vtkRefine", 4);
-    if (vtkRefine_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "function object " << name() << ": keyword vtkRefine: "
-            << vtkRefine_ << " must be at least 1" << nl << exit(FatalIOError);
-    }
+    vtkRefine_ = nagataKeywords::readLabel(dict, "vtkRefine", 4, 1, 64);
     CofR_ = dict.getOrDefault<point>("CofR", Zero);
     patchIDs_.clear();
     files_.clear();

@@ -49,7 +49,7 @@ Usage
         field       | the displacement field                     | no       | D
         writeFields | also write the per-face profile            | no       | false
         writeVTK    | also write the tool and the contact patch as VTK | no | false
-        vtkRefine   | samples per tool triangle edge, >= 1       | no       | 4
+        vtkRefine   | samples per tool triangle edge, 1 to 64    | no       | 4
         CofR        | the point the moment is taken about        | no       | (0 0 0)
         writePrecision | digits of the .dat files                | no       | 10 or controlDict's if more
         writeToFile | write the .dat files                       | no       | true

@@ -49,11 +49,24 @@ Foam::tmp<Foam::vectorField> Foam::nagataExplicitScheme::apply
         const ng_contact_law cl =
             {it.s.k[i], it.s.kt[i], it.settings.frictionCoeff};
         double tNew[3];
-        ng_contact_relax_explicit
+        if
         (
-            &cl, it.gap[i], m.cdata(), K, relaxation.factor(),
-            tOld[i].cdata(), law.tT[i].cdata(), law.sticking[i], tNew
-        );
+            ng_contact_relax_explicit
+            (
+                &cl, it.gap[i], m.cdata(), K, relaxation.factor(),
+                tOld[i].cdata(), law.tT[i].cdata(), law.sticking[i], tNew
+            ) != NG_OK
+        )
+        {
+            FatalErrorInFunction
+                << "nagataContact on patch " << pf.patch().name() << ": face "
+                << i << " at " << pf.patch().Cf()[i] << " has no relaxed"
+                << " traction: gap " << it.gap[i] << ", last traction "
+                << tOld[i] << ", body stiffness " << K << " (not finite: the"
+                << " displacement has diverged; lower relaxationFactor, see"
+                << " the README's Troubleshooting)"
+                << exit(FatalError);
+        }
         t[i] = vector(tNew[0], tNew[1], tNew[2]);
         const scalar pOld = max(tOld[i] & m, scalar(0));
         const scalar p = t[i] & m;

@@ -597,6 +597,16 @@ Foam::triSurface Foam::nagataRigidSurface::refined
 )
 {
     const label nt = label(ng_surface_n_triangles(surf));
+    // (n + 1)(n + 2)/2 points and n^2 triangles per patch, counted in labels
+    if (double(nt)*(n + 1)*(n + 2)/2 > double(labelMax))
+    {
+        FatalErrorInFunction
+            << "sampling the " << nt << " patches of the surface " << n
+            << " times per edge gives " << double(nt)*(n + 1)*(n + 2)/2
+            << " points, more than a label holds (" << labelMax << "): "
+            << "lower vtkRefine (nagataContactForces) or -refine"
+            << " (nagataSurface)" << exit(FatalError);
+    }
     pointField points(nt*(n + 1)*(n + 2)/2);
     List<labelledTri> faces(nt*n*n);
     label np = 0, nf = 0;

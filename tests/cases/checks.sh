@@ -779,6 +779,7 @@ check_bad_input()
     expect releaseIterations 2.5 "keyword releaseIterations" "2.5" "is not a whole number"
     expect releaseIterations 0 "keyword releaseIterations" "outside the allowed range"
     expect surface missing.stl "keyword surface" "missing.stl" "does not exist"
+    expect functions.contact.vtkRefine 65 "keyword vtkRefine" "outside the allowed range"
     expect functions.contact.patches "(inner)" "patch inner" "not nagataContact"
     expect functions.contact.patches "(nowhere)" "nowhere" "no patch of the mesh"
     # inverted normals: partialContact with its indenter a closed ring (an
