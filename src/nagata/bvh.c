@@ -575,10 +575,8 @@ ng_status ng_bvh_build(ng_surface *s)
 {
     size_t nt = s->n_tris;
     size_t cap = 2*nt + 1; /* a binary tree over nt leaves at most */
-    if (nt >= ((size_t)1 << 27))
-    {
-        return NG_ERR_INVALID; /* beyond the leaf references' range */
-    }
+    /* nt <= NG_MAX_TRIANGLES, the leaf references' range: checked first by
+     * ng_surface_build */
     ng_index *order = malloc(nt*sizeof *order);
     build_node *b = malloc(cap*sizeof *b);
     ng_index *inner_of = malloc(cap*sizeof *inner_of);

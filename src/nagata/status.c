@@ -19,6 +19,7 @@ const char *ng_strerror(ng_status status)
         [NG_ERR_NOMEM] = "out of memory",
         [NG_ERR_MAXITER] = "Newton iteration limit reached",
         [NG_NOT_FOUND] = "no surface within the search radius",
+        [NG_ERR_TOO_LARGE] = "more triangles than a surface holds (2^27 - 1: the search hierarchy's leaf references)",
     };
     if ((int)status < 0 || status >= NG_STATUS_COUNT || !messages[status])
     {

@@ -568,11 +568,15 @@ static ng_status validate_input(const ng_surface_input *in, ng_surface **out,
 {
     ng_status st;
     if (!out || !in || !in->points || !in->triangles || in->n_points == 0
-     || in->n_triangles == 0 || in->n_triangles > (size_t)INT32_MAX/3
+     || in->n_triangles == 0
      || in->n_points > (size_t)INT32_MAX || !config_is_valid(cfg)
      || (cfg->normals == NG_NORMALS_SUPPLIED && !in->point_normals))
     {
         return NG_ERR_INVALID;
+    }
+    if (in->n_triangles > NG_MAX_TRIANGLES)
+    {
+        return NG_ERR_TOO_LARGE;
     }
     if ((st = validate_points(in, &info->bad_item)) != NG_OK
      || (st = validate_triangles(in, cfg->zero_area_tol, &info->bad_item)) != NG_OK

@@ -277,6 +277,13 @@ static void test_invalid_arguments(void **state)
     assert_int_equal(ng_surface_build(&in, &cfg, &s, NULL), NG_ERR_INVALID);
     assert_int_equal(ng_surface_build(NULL, NULL, &s, NULL), NG_ERR_INVALID);
     assert_null(s);
+    /* more triangles than the hierarchy refers to: refused before the
+     * arrays are read */
+    ng_surface_input huge = {4, square_points, NG_MAX_TRIANGLES + 1, square_tris, NULL};
+    ng_surface_info big;
+    assert_int_equal(ng_surface_build(&huge, NULL, &s, &big), NG_ERR_TOO_LARGE);
+    assert_int_equal(big.status, NG_ERR_TOO_LARGE);
+    assert_null(s);
     double zero_normals[12] = {0};
     in.point_normals = zero_normals;
     ng_surface_info info;

@@ -26,6 +26,7 @@ typedef enum ng_status
     NG_ERR_NOMEM,           /* out of memory */
     NG_ERR_MAXITER,         /* Newton reached its iteration limit (result still finite) */
     NG_NOT_FOUND,           /* no surface within the search radius */
+    NG_ERR_TOO_LARGE,       /* more triangles than a surface holds (NG_MAX_TRIANGLES) */
     NG_STATUS_COUNT
 } ng_status;
 

@@ -116,6 +116,10 @@ typedef struct ng_surface_config
     int orient_consistently;         /* default 0 */
 } ng_surface_config;
 
+/* The most triangles a surface holds: the search hierarchy refers to its
+ * leaves in 27 bits.  ng_surface_build checks it first (NG_ERR_TOO_LARGE). */
+#define NG_MAX_TRIANGLES (((size_t)1 << 27) - 1)
+
 /* The caller's surface; arrays are copied, the caller keeps ownership. */
 typedef struct ng_surface_input
 {
