@@ -459,6 +459,20 @@ ng_status ng_body_face_samples(const ng_body_faces *b, const double *normals,
     return NG_OK;
 }
 
+ng_status ng_body_normalise(size_t n_points, double *normals, long *bad)
+{
+    for (size_t v = 0; v < n_points; ++v)
+    {
+        if (!(ng_normalise(normals + 3*v) > 0))
+        {
+            *bad = (long)v;
+            return NG_ERR_DEGENERATE;
+        }
+    }
+    *bad = -1;
+    return NG_OK;
+}
+
 ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
                           double *normals, double *offsets)
 {
@@ -476,16 +490,14 @@ ng_status ng_body_offsets(const ng_body_faces *b, double feature_angle,
     {
         st = NG_ERR_NOMEM;
     }
+    long bad;
     if (st == NG_OK)
     {
         st = ng_body_normal_sums(b, own);
     }
-    for (size_t v = 0; st == NG_OK && v < n; ++v)
+    if (st == NG_OK)
     {
-        if (!(ng_normalise(own + 3*v) > 0))
-        {
-            st = NG_ERR_DEGENERATE;
-        }
+        st = ng_body_normalise(n, own, &bad);
     }
     if (st == NG_OK)
     {

@@ -113,7 +113,15 @@ Foam::tmp<Foam::vectorField> Foam::nagataBodySurface::pointNormals
     vectorField& normals = tnormals.ref();
     check(ng_body_normal_sums(&body, normals.data()->data()));
     syncTools::syncPointList(mesh, meshPoints, normals, plusEqOp<vector>(), vector::zero);
-    normals /= max(mag(normals), VSMALL);
+    long bad = -1;
+    if (ng_body_normalise(size_t(normals.size()), normals.data()->data(), &bad) != NG_OK)
+    {
+        FatalErrorInFunction
+            << "patch " << patch_.name() << ": the body's deformed boundary"
+            << " has no normal at point " << deformedPoints[bad] << " (its"
+            << " faces' normals cancel: the patch is folded onto itself)"
+            << exit(FatalError);
+    }
 
     // The outline's directions and the open points' arc correction, its
     // equations (m00 m01 m11 | r0 r1 and the anchors inside the patch),

@@ -458,7 +458,8 @@ static void test_crease_keeps_faces_flat(void **state)
 }
 
 /* A processor may hold no face of the patch: nothing to do, no error; a
- * face of two corners is refused. */
+ * face of two corners, a non-finite point and a patch folded onto itself
+ * are refused. */
 static void test_empty_and_invalid(void **state)
 {
     (void)state;
@@ -475,6 +476,18 @@ static void test_empty_and_invalid(void **state)
     const ng_index tri_start[] = {0, 3};
     ng_body_faces nan = {3, bad, 1, tri_start, tri};
     assert_int_equal(ng_body_offsets(&nan, 60, NULL, offsets), NG_ERR_NONFINITE);
+    /* a triangle and its reverse: every normal sum is zero, the serial
+     * driver and the normalising stage the condition runs refuse alike */
+    const double flat[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const ng_index folded[] = {0, 1, 2, 0, 2, 1};
+    const ng_index folded_start[] = {0, 3, 6};
+    ng_body_faces fold = {3, flat, 2, folded_start, folded};
+    double sums[9], two[6];
+    assert_int_equal(ng_body_offsets(&fold, 60, NULL, two), NG_ERR_DEGENERATE);
+    assert_int_equal(ng_body_normal_sums(&fold, sums), NG_OK);
+    long at = 7;
+    assert_int_equal(ng_body_normalise(3, sums, &at), NG_ERR_DEGENERATE);
+    assert_int_equal(at, 0);
 }
 
 /* The samples near the corners (ng_body_face_samples) lie on the sphere or

@@ -17,6 +17,7 @@
  * parallel can sum the per-point values over processors between them:
  *
  *   ng_body_normal_sums      per point, Max-weighted face normals     (sum)
+ *   ng_body_normalise        the sums to unit normals
  *   ng_body_open_points      which points lie on an open edge         (serial)
  *   ng_body_outline_directions  the outline's outward directions      (sum)
  *   ng_body_open_equations   open-boundary tilt equations, per point  (sum)
@@ -64,6 +65,11 @@ typedef struct ng_body_faces
  * non-finite point, NG_ERR_INDEX for a corner out of range, NG_ERR_INVALID
  * for a face of fewer than 3 corners. */
 ng_status ng_body_normal_sums(const ng_body_faces *body, double *sums);
+
+/* Normalise the summed normals in place (3 per point): NG_ERR_DEGENERATE,
+ * *bad the point, where a sum is zero (faces folded flat onto each other
+ * cancel; summed over processors first). */
+ng_status ng_body_normalise(size_t n_points, double *normals, long *bad);
 
 /* open[p] = 1 where point p lies on an edge of exactly one face (the body
  * boundary's open edge, where the normal sums are one-sided), else 0.  For
