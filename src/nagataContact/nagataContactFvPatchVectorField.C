@@ -96,38 +96,31 @@ void Foam::nagataContactFvPatchVectorField::project
         settings_.evaluateAt == nagataContactSettings::evaluation::surfaceMean;
     pointField x(atPoints ? deformedPatchPoints() : bodyFacePoints());
     boolList exact(exactPoints(atPoints));
-    if (mean)
-    {
-        // the centres, then the samples near each face's corners, exact
-        // on the faces near the tool (a lower bound in a mean is no bound)
-        const pointField centres(x);
-        exact = nearFaces(centres, exact);
-        x.append(faceSamplePoints(centres, exact));
-        const boolList near(exact);
-        const faceList& faces = patch().patch().localFaces();
-        forAll(faces, facei)
-        {
-            for (label k = 0; k < faces[facei].size(); ++k)
-            {
-                exact.append(near[facei]);
-            }
-        }
-    }
-    // the face each evaluation point belongs to: centres, then samples
+    // the face of each evaluation point (-1 for patch points): the
+    // centres, then with surfaceMean the samples, face by face
     labelList pointFace(x.size(), -1);
     if (!atPoints)
     {
-        label i = 0;
+        pointFace = identity(size());
+    }
+    if (mean)
+    {
+        // the samples of the faces near the tool are exact (a lower bound
+        // in a mean is no bound)
+        const pointField centres(x);
+        const boolList near(nearFaces(centres, exact));
+        x.append(faceSamplePoints(centres, near));
+        exact.setSize(x.size());
+        pointFace.setSize(x.size());
+        label i = size();
         const faceList& faces = patch().patch().localFaces();
         forAll(faces, facei)
         {
-            pointFace[i++] = facei;
-        }
-        forAll(faces, facei)
-        {
-            for (label k = 0; mean && k < faces[facei].size(); ++k)
+            exact[facei] = near[facei];
+            for (label k = 0; k < faces[facei].size(); ++k, ++i)
             {
-                pointFace[i++] = facei;
+                pointFace[i] = facei;
+                exact[i] = near[facei];
             }
         }
     }
@@ -324,6 +317,7 @@ void Foam::nagataContactFvPatchVectorField::projectPoints
         lazy_.normal.setSize(x.size(), Zero);
         lazy_.side.setSize(x.size(), 0);
     }
+    lazy_.face = pointFace;
     summary_.projected = 0;
     summary_.newtonSum = 0;
     summary_.newtonMax = 0;
@@ -668,21 +662,11 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
     step_.seconds = 0;
     step_.offEdge = 0;
     // the sides of an open tool are taken again for faces not in contact
-    // (the evaluation points are the centres, then any samples, face by face)
-    const faceList& faces = patch().patch().localFaces();
-    label point = 0;
-    for (label pass = 0; pass < 2 && point < lazy_.side.size(); ++pass)
+    forAll(lazy_.side, i)
     {
-        forAll(faces, facei)
+        if (lazy_.face[i] >= 0 && !state_.active[lazy_.face[i]])
         {
-            const label n = pass == 0 ? 1 : faces[facei].size();
-            for (label k = 0; k < n && point < lazy_.side.size(); ++k, ++point)
-            {
-                if (!state_.active[facei])
-                {
-                    lazy_.side[point] = 0;
-                }
-            }
+            lazy_.side[i] = 0;
         }
     }
     state_.commit();

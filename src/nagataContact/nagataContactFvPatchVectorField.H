@@ -271,13 +271,15 @@ private:
         //- Where each evaluation point was last projected (tool frame),
         //- its gap then (< 0: to be projected) and its normal (tool frame);
         //- on an open tool the side of it the point is on (sheetSide: +1
-        //- the side its normals face, -1 the other, 0 not yet known)
+        //- the side its normals face, -1 the other, 0 not yet known), and
+        //- the face it belongs to (-1: none, a patch point)
         struct lazyProjection
         {
             pointField position;
             scalarField gap;
             vectorField normal;
             labelList side;
+            labelList face;
         };
         lazyProjection lazy_;
 
