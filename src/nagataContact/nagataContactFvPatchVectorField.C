@@ -913,7 +913,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     }
     const nagataSolverFields::formulation form = nagataSolverFields::check(*this);
     const nagataStiffness s(nagataSolverFields::stiffness(patch(), settings_, form));
-    const vectorField S(nagataSolverFields::explicitTraction(*this, s.twoMuLambda, form));
+    const vectorField S(solidMaterial::explicitTraction(*this, s.twoMuLambda, form));
 
     const vectorField D0(*this);
     const scalar radius = searchRadius();

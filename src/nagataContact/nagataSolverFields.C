@@ -25,15 +25,12 @@ Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
             << " finiteStrainDisplacementFoam"
             << exit(FatalError);
     }
-    const bool smallStrain = db.foundObject<volSymmTensorField>("sigmaD");
-    const bool finiteStrain =
-        db.foundObject<volTensorField>("PD")
-     && db.foundObject<volTensorField>("gradD");
+    const formulation form = solidMaterial::find(db);
     if
     (
         !db.foundObject<IOdictionary>("mechanicalProperties")
      || !db.foundObject<volScalarField>("rho")
-     || smallStrain == finiteStrain
+     || form == formulation::none
     )
     {
         FatalErrorInFunction
@@ -44,13 +41,13 @@ Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
             << " solidDisplacementFoam or finiteStrainDisplacementFoam"
             << exit(FatalError);
     }
-    return smallStrain ? formulation::smallStrain : formulation::finiteStrain;
+    return form;
 }
 
 
-// E is stored times rho by solidDisplacementFoam (its D equation is per
-// density); h is the size of the patch cells normal to the face, twice the
-// distance from the cell centre to the face
+// The material's rho and 2 mu + lambda (solidMaterial); h is the size of
+// the patch cells normal to the face, twice the distance from the cell
+// centre to the face
 Foam::nagataStiffness Foam::nagataSolverFields::stiffness
 (
     const fvPatch& patch,
@@ -58,25 +55,8 @@ Foam::nagataStiffness Foam::nagataSolverFields::stiffness
     const formulation form
 )
 {
-    const dictionary& mechanicalProperties =
-        patch.boundaryMesh().mesh().lookupObject<IOdictionary>
-        (
-            "mechanicalProperties"
-        );
-    const fvPatchField<scalar>& rho =
-        patch.lookupPatchField<volScalarField, scalar>("rho");
-    const fvPatchField<scalar>& rhoE =
-        patch.lookupPatchField<volScalarField, scalar>("E");
-    const fvPatchField<scalar>& nu =
-        patch.lookupPatchField<volScalarField, scalar>("nu");
-    const scalarField E(rhoE/rho);
-    const scalarField mu(E/(2.0*(1.0 + nu)));
-    scalarField lambda(nu*E/((1.0 + nu)*(1.0 - 2.0*nu)));
-    if (mechanicalProperties.get<bool>("planeStress"))
-    {
-        lambda = nu*E/((1.0 + nu)*(1.0 - nu));
-    }
-    const scalarField twoMuLambda(2*mu + lambda);
+    scalarField rho, twoMuLambda;
+    solidMaterial::patchStiffness(patch, rho, twoMuLambda);
     const scalarField h(2/patch.deltaCoeffs());
     const scalarField k
     (
@@ -94,47 +74,6 @@ Foam::nagataStiffness Foam::nagataSolverFields::stiffness
         return nagataStiffness{rho, twoMuLambda, h, a*k, a*kt};
     }
     return nagataStiffness{rho, twoMuLambda, h, k, kt};
-}
-
-
-Foam::tmp<Foam::vectorField> Foam::nagataSolverFields::explicitTraction
-(
-    const fvPatchVectorField& field,
-    const scalarField& twoMuLambda,
-    const formulation form
-)
-{
-    const fvPatch& patch = field.patch();
-    const vectorField n(patch.nf());
-    // the plain snGrad of the face values, not directionMixed's
-    const vectorField KsnGrad
-    (
-        twoMuLambda*field.fvPatchField<vector>::snGrad()
-    );
-    if (form == formulation::finiteStrain)
-    {
-        const fvPatchField<tensor>& PD =
-            patch.lookupPatchField<volTensorField, tensor>("PD");
-        return tmp<vectorField>(new vectorField((n & PD) - KsnGrad));
-    }
-    const fvPatchField<symmTensor>& sigmaD =
-        patch.lookupPatchField<volSymmTensorField, symmTensor>("sigmaD");
-    tmp<vectorField> tS(new vectorField((n & sigmaD) - KsnGrad));
-    const objectRegistry& db = field.db();
-    if (db.foundObject<IOdictionary>("thermalProperties"))
-    {
-        const dictionary& thermalProperties =
-            db.lookupObject<IOdictionary>("thermalProperties");
-        if (thermalProperties.getOrDefault<bool>("thermalStress", false))
-        {
-            const fvPatchField<scalar>& threeKalpha =
-                patch.lookupPatchField<volScalarField, scalar>("threeKalpha");
-            const fvPatchField<scalar>& T =
-                patch.lookupPatchField<volScalarField, scalar>("T");
-            tS.ref() -= n*threeKalpha*T;
-        }
-    }
-    return tS;
 }
 
 

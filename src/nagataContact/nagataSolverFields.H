@@ -5,11 +5,10 @@ Namespace
     Foam::nagataSolverFields
 
 Description
-    What the condition reads of the solver, in one place: the material
-    (mechanicalProperties, rho, E, nu, as solidDisplacementFoam registers
-    them), the stiffnesses it derives from it, and the explicit part of the
-    boundary traction, n.S - (2mu+lambda) snGrad(D), exactly as the
-    solver's tractionDisplacement takes it.
+    What the condition reads of the solver: the material and the explicit
+    part of the boundary traction from solidMaterial (the library the
+    solver's tractionDisplacement uses too), the contact stiffnesses it
+    derives from them.
 
     The solver's formulation is found from the stress it registers:
     - sigmaD (solidDisplacementFoam, finiteStrainDisplacementFoam's
@@ -35,6 +34,7 @@ SourceFiles
 #include "fvPatchFields.H"
 #include "nagataFaceLaw.H"
 #include "nagataContactSettings.H"
+#include "solidMaterial.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -43,8 +43,8 @@ namespace Foam
 namespace nagataSolverFields
 {
 
-    //- How the solver's equation of D is written
-    enum class formulation { smallStrain, finiteStrain };
+    //- How the solver's equation of D is written (solidMaterial's)
+    using formulation = solidMaterial::formulation;
 
     //- The solver's formulation; FatalError unless it provides what the
     //- condition reads (field is the condition's field)
@@ -56,14 +56,6 @@ namespace nagataSolverFields
     (
         const fvPatch& patch,
         const nagataContactSettings& settings,
-        const formulation form
-    );
-
-    //- The explicit part of the traction, per density, for field's snGrad
-    tmp<vectorField> explicitTraction
-    (
-        const fvPatchVectorField& field,
-        const scalarField& twoMuLambda,
         const formulation form
     );
 

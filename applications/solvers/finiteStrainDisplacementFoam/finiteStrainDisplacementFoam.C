@@ -79,6 +79,7 @@ Usage
 
 #include "fvCFD.H"
 #include "elasticStress.H"
+#include "solidMaterial.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -67,21 +67,11 @@ volScalarField E(rhoE/rho);
 
 Info<< "Calculating Lame's coefficients\n" << endl;
 
-volScalarField mu(E/(2.0*(1.0 + nu)));
-volScalarField lambda(nu*E/((1.0 + nu)*(1.0 - 2.0*nu)));
-
 const bool planeStress(mechanicalProperties.get<bool>("planeStress"));
+Info<< (planeStress ? "Plane Stress\n" : "Plane Strain\n") << endl;
 
-if (planeStress)
-{
-    Info<< "Plane Stress\n" << endl;
-
-    lambda = nu*E/((1.0 + nu)*(1.0 - nu));
-}
-else
-{
-    Info<< "Plane Strain\n" << endl;
-}
+volScalarField mu(solidMaterial::shearModulus(E, nu));
+volScalarField lambda(solidMaterial::lameLambda(E, nu, planeStress));
 
 // The implicit stiffness of the D equation, 2 mu + lambda per density
 volScalarField K("K", 2*mu + lambda);

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "tractionDisplacementFvPatchVectorField.H"
-#include "elasticStress.H"
+#include "solidMaterial.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "IOdictionary.H"
@@ -132,50 +132,15 @@ void Foam::tractionDisplacementFvPatchVectorField::updateCoeffs()
         return;
     }
 
-    const dictionary& mechanicalProperties =
-        db().lookupObject<IOdictionary>("mechanicalProperties");
-
-    const fvPatchField<scalar>& rho =
-        patch().lookupPatchField<volScalarField, scalar>("rho");
-    const fvPatchField<scalar>& rhoE =
-        patch().lookupPatchField<volScalarField, scalar>("E");
-    const fvPatchField<scalar>& nu =
-        patch().lookupPatchField<volScalarField, scalar>("nu");
-
-    // K = 2 mu + lambda per density, as the solver's
-    const scalarField E(rhoE/rho);
-    const scalarField mu(E/(2.0*(1.0 + nu)));
-    scalarField lambda(nu*E/((1.0 + nu)*(1.0 - 2.0*nu)));
-    if (mechanicalProperties.get<bool>("planeStress"))
-    {
-        lambda = nu*E/((1.0 + nu)*(1.0 - nu));
-    }
-    const scalarField twoMuLambda(2*mu + lambda);
-
+    // the solver's material and stress (solidMaterial)
+    scalarField rho, twoMuLambda;
+    solidMaterial::patchStiffness(patch(), rho, twoMuLambda);
     const vectorField n(patch().nf());
-
-    // n & S: the traction of the solver's stress in divergence form
-    vectorField nS;
-    if
-    (
-        elasticStress::readModel(mechanicalProperties)
-     == elasticStress::modelType::linearElastic
-    )
-    {
-        nS = n & patch().lookupPatchField<volSymmTensorField, symmTensor>
-        (
-            "sigmaD"
-        );
-    }
-    else
-    {
-        nS = n & patch().lookupPatchField<volTensorField, tensor>("PD");
-    }
-
     gradient() =
     (
         (traction_ - pressure_*n)/rho
-      + twoMuLambda*fvPatchField<vector>::snGrad() - nS
+      + twoMuLambda*fvPatchField<vector>::snGrad()
+      - solidMaterial::stressTraction(patch(), solidMaterial::find(db()))
     )/twoMuLambda;
 
     fixedGradientFvPatchVectorField::updateCoeffs();

@@ -13,15 +13,16 @@ Description
     solidDisplacementFoam condition, so cases run in either solver.
 
     The traction t - p n is in real units [Pa] and divided by rho, as the
-    equation is per density.  Which traction it is depends on the model of
-    constant/mechanicalProperties:
+    equation is per density.  Which traction it is depends on the stress
+    the solver registers (solidMaterial, as the nagataContact condition
+    finds it):
     - linearElastic: the small-strain traction, exactly v1912's condition,
       gradient = ((t - p n)/rho + K snGrad(D) - n & sigmaD)/K;
     - neoHookean: the first Piola (nominal) traction, force per undeformed
       area along the undeformed normal n (a dead load: t and p n do not
       turn or stretch with the body),
       gradient = ((t - p n)/rho + K snGrad(D) - n & PD)/K.
-    K = 2 mu + lambda per density.  Both are the fixed point
+    K = 2 mu + lambda per density (solidMaterial).  Both are the fixed point
     n & S = (t - p n)/rho of the stress S in divergence form, reached over
     the outer iterations: K snGrad(D) is n & (K grad(D)) on the face, so
     the gradient is (t/rho - n & (S - K grad(D)))/K.
