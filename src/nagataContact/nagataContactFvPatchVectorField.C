@@ -911,9 +911,9 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
         checkSurfaceFingerprint();
         checkTwoDimensionalTool();
     }
-    const nagataSolverFields::formulation form = nagataSolverFields::check(*this);
-    const nagataStiffness s(nagataSolverFields::stiffness(patch(), settings_, form));
-    const vectorField S(solidMaterial::explicitTraction(*this, s.twoMuLambda, form));
+    const solidMaterial& material = nagataSolverFields::check(*this);
+    const nagataStiffness s(nagataSolverFields::stiffness(patch(), settings_, material));
+    const vectorField S(material.explicitTraction(*this));
 
     const vectorField D0(*this);
     const scalar radius = searchRadius();

@@ -8,7 +8,7 @@
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
+const Foam::solidMaterial& Foam::nagataSolverFields::check
 (
     const fvPatchVectorField& field
 )
@@ -25,13 +25,9 @@ Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
             << " finiteStrainDisplacementFoam"
             << exit(FatalError);
     }
-    const formulation form = solidMaterial::find(db);
-    if
-    (
-        !db.foundObject<IOdictionary>("mechanicalProperties")
-     || !db.foundObject<volScalarField>("rho")
-     || form == formulation::none
-    )
+    const solidMaterial* material =
+        solidMaterial::lookup(field.patch().boundaryMesh().mesh());
+    if (!material)
     {
         FatalErrorInFunction
             << "nagataContact on patch " << patchName << " of field "
@@ -41,22 +37,22 @@ Foam::nagataSolverFields::formulation Foam::nagataSolverFields::check
             << " solidDisplacementFoam or finiteStrainDisplacementFoam"
             << exit(FatalError);
     }
-    return form;
+    return *material;
 }
 
 
-// The material's rho and 2 mu + lambda (solidMaterial); h is the size of
-// the patch cells normal to the face, twice the distance from the cell
-// centre to the face
+// The material's rho and K = 2 mu + lambda, the solver's own
+// (solidMaterial); h is the size of the patch cells normal to the face,
+// twice the distance from the cell centre to the face
 Foam::nagataStiffness Foam::nagataSolverFields::stiffness
 (
     const fvPatch& patch,
     const nagataContactSettings& settings,
-    const formulation form
+    const solidMaterial& material
 )
 {
-    scalarField rho, twoMuLambda;
-    solidMaterial::patchStiffness(patch, rho, twoMuLambda);
+    const scalarField& rho = material.rho().boundaryField()[patch.index()];
+    const scalarField& twoMuLambda = material.K().boundaryField()[patch.index()];
     const scalarField h(2/patch.deltaCoeffs());
     const scalarField k
     (
@@ -68,30 +64,12 @@ Foam::nagataStiffness Foam::nagataSolverFields::stiffness
     (
         min(k, settings.tangentialPenaltyScale*twoMuLambda/h)
     );
-    if (form == formulation::finiteStrain)
+    if (material.form() == solidMaterial::formulation::finiteStrain)
     {
-        const scalarField a(areaRatio(patch));
+        const scalarField a(material.nansonFactor(patch));
         return nagataStiffness{rho, twoMuLambda, h, a*k, a*kt};
     }
     return nagataStiffness{rho, twoMuLambda, h, k, kt};
-}
-
-
-Foam::tmp<Foam::scalarField> Foam::nagataSolverFields::areaRatio
-(
-    const fvPatch& patch
-)
-{
-    const fvPatchField<tensor>& gradD =
-        patch.lookupPatchField<volTensorField, tensor>("gradD");
-    const vectorField N(patch.nf());
-    tmp<scalarField> tratio(new scalarField(N.size()));
-    forAll(N, i)
-    {
-        const tensor F(I + gradD[i].T());
-        tratio.ref()[i] = det(F)*mag(inv(F).T() & N[i]);
-    }
-    return tratio;
 }
 
 

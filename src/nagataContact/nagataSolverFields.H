@@ -43,25 +43,19 @@ namespace Foam
 namespace nagataSolverFields
 {
 
-    //- How the solver's equation of D is written (solidMaterial's)
-    using formulation = solidMaterial::formulation;
-
-    //- The solver's formulation; FatalError unless it provides what the
-    //- condition reads (field is the condition's field)
-    formulation check(const fvPatchVectorField& field);
+    //- The solver's registered material (solidMaterial); FatalError
+    //- unless the solver provides what the condition reads (field is the
+    //- condition's field)
+    const solidMaterial& check(const fvPatchVectorField& field);
 
     //- The material and penalty stiffnesses on the patch's faces (finite
-    //- strain: the penalties per undeformed area)
+    //- strain: the penalties per undeformed area, by the Nanson factor)
     nagataStiffness stiffness
     (
         const fvPatch& patch,
         const nagataContactSettings& settings,
-        const formulation form
+        const solidMaterial& material
     );
-
-    //- da/dA of the patch's faces, deformed over undeformed area, from
-    //- the registered gradD (finite strain)
-    tmp<scalarField> areaRatio(const fvPatch& patch);
 
 } // End namespace nagataSolverFields
 } // End namespace Foam

@@ -1,4 +1,3 @@
-#include "readMechanicalProperties.H"
 #include "readThermalProperties.H"
 
 Info<< "Reading field D\n" << endl;
@@ -30,10 +29,16 @@ volTensorField gradD
     fvc::grad(D)
 );
 
-Info<< "Calculating the stress ("
-    << (model == elasticStress::modelType::linearElastic ? "sigmaD" : "PD")
-    << ")\n" << endl;
-elasticStress stress(model, D, mu, lambda);
+// constant/mechanicalProperties, read as solidDisplacementFoam v1912 reads
+// it, and the material law (model), registered as "solidMaterial" for the
+// boundary conditions; the stress (sigmaD or PD) evaluated from D
+Info<< "Reading mechanical properties\n" << endl;
+solidMaterial material(D);
+const volScalarField& rho = material.rho();
+const volScalarField& K = material.K();
+solidMaterialLaw& stress = material.law();
+const bool finiteStrain =
+    material.form() == solidMaterial::formulation::finiteStrain;
 
 // The explicit part of the D equation's divergence, started as
 // solidDisplacementFoam starts it (linearElastic)
@@ -51,7 +56,7 @@ volVectorField divSigmaExp
     stress.divExplicit(fvc::grad(D), K, false)
 );
 
-if (model != elasticStress::modelType::linearElastic && compactNormalStress)
+if (finiteStrain && compactNormalStress)
 {
     // at finite strain as the outer iteration leaves it, so that a restart
     // takes the same first step as the uninterrupted run

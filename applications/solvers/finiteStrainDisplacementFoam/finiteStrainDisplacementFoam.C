@@ -16,9 +16,11 @@ Description
     - linearElastic (default): small strain, solidDisplacementFoam's
       equations and answers;
     - neoHookean: compressible Neo-Hookean at finite strain,
-      P = mu (F - F^-T) + lambda ln(J) F^-T (elasticStress.H);
+      P = mu (F - F^-T) + lambda ln(J) F^-T;
     - neoHookeanIsochoric: CalculiX's and Abaqus's NEO HOOKE,
-      mu/2 (J^-2/3 tr(b) - 3) + K/2 (J - 1)^2 (elasticStress.H).
+      mu/2 (J^-2/3 tr(b) - 3) + K/2 (J - 1)^2;
+    each a run-time selectable solidMaterialLaw of src/solidMaterial, held
+    by the registered solidMaterial with rho, mu, lambda and K.
 
     Each outer iteration solves (all stresses per density)
         d2dt2(D) = laplacian(K, D) + divSigmaExp,   K = 2 mu + lambda,
@@ -78,7 +80,6 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
-#include "elasticStress.H"
 #include "solidMaterial.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -133,15 +133,26 @@ void Foam::tractionDisplacementFvPatchVectorField::updateCoeffs()
     }
 
     // the solver's material and stress (solidMaterial)
-    scalarField rho, twoMuLambda;
-    solidMaterial::patchStiffness(patch(), rho, twoMuLambda);
+    const solidMaterial* materialPtr =
+        solidMaterial::lookup(patch().boundaryMesh().mesh());
+    if (!materialPtr)
+    {
+        FatalErrorInFunction
+            << "tractionDisplacement on patch " << patch().name()
+            << ": the solver registers no solid material (mechanicalProperties,"
+            << " rho, E, nu and sigmaD or PD)" << exit(FatalError);
+    }
+    const solidMaterial& material = *materialPtr;
+    const label patchi = patch().index();
+    const scalarField& rho = material.rho().boundaryField()[patchi];
+    const scalarField& K = material.K().boundaryField()[patchi];
     const vectorField n(patch().nf());
     gradient() =
     (
         (traction_ - pressure_*n)/rho
-      + twoMuLambda*fvPatchField<vector>::snGrad()
-      - solidMaterial::stressTraction(patch(), solidMaterial::find(db()))
-    )/twoMuLambda;
+      + K*fvPatchField<vector>::snGrad()
+      - material.stressTraction(patch())
+    )/K;
 
     fixedGradientFvPatchVectorField::updateCoeffs();
 }

@@ -6,7 +6,7 @@ Namespace
     Foam::nagataKeywords
 
 Description
-    The keyword readers of the condition and the surface: each checks its
+    The keyword readers of the material, the condition and the surface: each checks its
     value and stops with a FatalIOError that names the keyword, the value
     and what is allowed.
 
