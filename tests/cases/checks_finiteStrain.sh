@@ -536,3 +536,92 @@ EOD
         printf "the 1.2 push in one step: inverted; first estimate %s of the step (linear det(F): %.4f, %.1e off); advised deltaT:%s; the first step ran after %d tries\n", s, e, d, list, tries
         exit !(d < 0.05 && tries >= 1 && tries <= 3) }'
 }
+
+# fs_anderson dir: the case's stressAnalysis set to solutionAlgorithm
+# anderson (andersonDepth and andersonIterations default)
+fs_anderson()
+{
+    foamDictionary -entry stressAnalysis.solutionAlgorithm -set anderson "$1/system/fvSolution" > /dev/null
+}
+
+# fs_outer log: the outer iterations of a log's steps, summed
+fs_outer()
+{
+    awk '/^stressAnalysis: .*outer iterations/ { s += $5 } END { print s }' "$1"
+}
+
+# solutionAlgorithm anderson against segregated, the same stopping test
+# (stressAnalysis D) on each case:
+# (1) plateHole, Neo-Hookean, plane strain, solved to D 1e-10: D equal to
+#     1e-7 of its largest (measured 9e-9), in at most 0.3 of the outer
+#     iterations (measured 50 against 325);
+# (2) partialContact, frictionless contact: the forces equal to 1e-8
+#     (measured 9e-10) in at most 0.5 of the outer iterations (59/208);
+# (3) rubberIndentation, Neo-Hookean, friction 0.2 (the tutorial's run):
+#     the forces of every step equal to 2e-4 of the largest (measured
+#     5.2e-5: both stop at the tutorial's D 1e-7, which leaves them that far
+#     apart; at D 1e-9, 1.9e-5) in at most 0.6 of the outer iterations
+#     (1530/3533);
+# (4) partialContact anderson on 2 ranks (METIS): the serial forces to 1e-8.
+check_anderson_loop()
+{
+    local ok=0 d it0 it1 summary=""
+    fs_plate_hole seg && fs_converged seg 1e4 || return 1
+    echo "model neoHookean;" >> seg/constant/mechanicalProperties
+    cp -r seg and && fs_anderson and
+    (cd seg && fs_solve) && (cd and && fs_solve) || return 1
+    d=$(paste <(field_values seg/1/D) <(field_values and/1/D) | max_rel_diff)
+    it0=$(fs_outer seg/log.finiteStrainDisplacementFoam)
+    it1=$(fs_outer and/log.finiteStrainDisplacementFoam)
+    echo "plateHole Neo-Hookean: D differs by $d of its largest; outer iterations anderson $it1, segregated $it0"
+    within "$d" 0 1e-7 || { echo "FAIL: plateHole: D differs by $d (limit 1e-7)"; ok=1; }
+    within "$it1" 1 "$(awk -v i="$it0" 'BEGIN { print 0.3*i }')" || { echo "FAIL: plateHole: $it1 outer iterations, segregated $it0"; ok=1; }
+    summary="plateHole D $d, $it1/$it0 outer;"
+
+    mkdir contact && (
+        cd contact && cp -r "$top/tests/cases/partialContact/." . && make_indenter \
+            && blockMesh > log.blockMesh 2>&1 && mkdir seg && cp -r 0 constant system seg/ \
+            && cp -r seg and && fs_anderson and && (cd seg && fs_solve) && (cd and && fs_solve)
+    ) || { echo "partialContact did not run"; return 1; }
+    d=$(paste <(force_columns contact/seg/postProcessing/contact/0/top.dat) <(force_columns contact/and/postProcessing/contact/0/top.dat) | max_rel_diff)
+    it0=$(fs_outer contact/seg/log.finiteStrainDisplacementFoam)
+    it1=$(fs_outer contact/and/log.finiteStrainDisplacementFoam)
+    echo "partialContact, frictionless: forces differ by $d; outer iterations anderson $it1, segregated $it0"
+    within "$d" 0 1e-8 || { echo "FAIL: partialContact: forces differ by $d (limit 1e-8)"; ok=1; }
+    within "$it1" 1 "$(awk -v i="$it0" 'BEGIN { print 0.5*i }')" || { echo "FAIL: partialContact: $it1 outer iterations, segregated $it0"; ok=1; }
+    summary="$summary partialContact forces $d, $it1/$it0;"
+
+    (
+        cd contact && cp -r and par && cd par && rm -rf 1 postProcessing processor* \
+            && printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod metis;\n' \
+                > system/decomposeParDict \
+            && decomposePar > log.decomposePar 2>&1 \
+            && mpirun -np 2 finiteStrainDisplacementFoam -parallel > log.finiteStrainDisplacementFoam 2>&1
+    ) || { tail -n 20 contact/par/log.finiteStrainDisplacementFoam; return 1; }
+    d=$(paste <(force_columns contact/and/postProcessing/contact/0/top.dat) <(force_columns contact/par/postProcessing/contact/0/top.dat) | max_rel_diff)
+    it1=$(fs_outer contact/par/log.finiteStrainDisplacementFoam)
+    echo "partialContact anderson on 2 ranks against serial: forces differ by $d; $it1 outer iterations"
+    within "$d" 0 1e-8 || { echo "FAIL: 2 ranks: forces differ by $d from serial (limit 1e-8)"; ok=1; }
+    summary="$summary 2 ranks $d;"
+
+    local rubber="$results/rubberIndentation/rubberIndentation/run/nagata"
+    if [ ! -d "$rubber" ]
+    then
+        # not run before (tests/Alltest -only): the tutorial's nagata case
+        cp -r "$top/tutorials/rubberIndentation" tutorial && (cd tutorial && ./Allclean > /dev/null 2>&1 \
+            && ./Allrun -only nagata -noCalculix > log.Allrun 2>&1) || { tail -n 20 tutorial/log.Allrun; return 1; }
+        rubber=tutorial/run/nagata
+    fi
+    mkdir rubber && cp -r "$rubber/0" "$rubber/constant" "$rubber/system" rubber/ || return 1
+    cp -r rubber rubberAnd && fs_anderson rubberAnd
+    (cd rubber && fs_solve) && (cd rubberAnd && fs_solve) || return 1
+    d=$(paste <(force_columns rubber/postProcessing/contact/0/top.dat) <(force_columns rubberAnd/postProcessing/contact/0/top.dat) | max_rel_diff)
+    it0=$(fs_outer rubber/log.finiteStrainDisplacementFoam)
+    it1=$(fs_outer rubberAnd/log.finiteStrainDisplacementFoam)
+    echo "rubberIndentation, friction 0.2: forces differ by $d; outer iterations anderson $it1, segregated $it0 ($(grep -c 'goes on segregated' rubberAnd/log.finiteStrainDisplacementFoam) steps fell back)"
+    within "$d" 0 2e-4 || { echo "FAIL: rubberIndentation: forces differ by $d (limit 2e-4)"; ok=1; }
+    within "$it1" 1 "$(awk -v i="$it0" 'BEGIN { print 0.6*i }')" || { echo "FAIL: rubberIndentation: $it1 outer iterations, segregated $it0"; ok=1; }
+    summary="$summary rubberIndentation forces $d, $it1/$it0"
+    [ "$ok" = 0 ] && echo "anderson against segregated: $summary"
+    return $ok
+}

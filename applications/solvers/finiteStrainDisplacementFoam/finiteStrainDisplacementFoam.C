@@ -62,7 +62,26 @@ Usage
         stressAnalysis.compactNormalStress | explicit part, see above | yes     |
         stressAnalysis.nCorrectors | outer iterations per step, at most | no    | 1
         stressAnalysis.D           | stop when D's initial residual is below | yes |
+        stressAnalysis.solutionAlgorithm | segregated or anderson (below) | no | segregated
+        stressAnalysis.andersonDepth | anderson: differences kept, m [1, 50] | no | 10
+        stressAnalysis.andersonIterations | anderson: outer iterations of a step before it goes on segregated | no | 500
     \endtable
+
+    solutionAlgorithm:
+    - segregated: the fixed-point loop above, solidDisplacementFoam's;
+    - anderson: the same loop with Anderson acceleration of its iterate
+      (andersonAcceleration.H): D in the cells and faces, the patches'
+      coefficients and what conditions carry (nagataContact's sliding
+      traction).  Measured (tests/Alltest andersonLoop, docs/outerLoop.md):
+      5-7x fewer outer iterations without contact and with frictionless
+      contact, about 2x with friction in a press; on the sliding half-tube
+      (friction, every face slipping) it stalls in the sliding steps and
+      falls back, slower than segregated.  The answers are the segregated
+      loop's, to the stopping test.
+
+    Each step ends with a line
+        stressAnalysis: <algorithm>, time t: N outer iterations, M linear
+        iterations[, R restarts], initial residual r, s s
 
     constant/thermalProperties is optional; thermalStress yes is an error.
     fvSchemes as solidDisplacementFoam's: grad(D), div(sigmaD),
@@ -81,6 +100,8 @@ Usage
 
 #include "fvCFD.H"
 #include "solidMaterial.H"
+#include "andersonAcceleration.H"
+#include "nagataKeywords.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -113,6 +134,9 @@ int main(int argc, char *argv[])
 
         int iCorr = 0;
         scalar initialResidual = 0;
+        label linearIterations = 0;
+        const scalar stepStart = runTime.elapsedCpuTime();
+        acceleration.newStep();
 
         do
         {
@@ -125,7 +149,29 @@ int main(int argc, char *argv[])
                   + divSigmaExp
                 );
 
-                initialResidual = DEqn.solve().max().initialResidual();
+                // anderson: past andersonIterations the step goes on
+                // segregated, from where the accelerated loop left it
+                const bool mixing = anderson && iCorr < andersonIterations;
+                if (anderson && iCorr == andersonIterations)
+                {
+                    Info<< "stressAnalysis: anderson has not converged in "
+                        << andersonIterations << " outer iterations: the"
+                        << " step goes on segregated" << nl << endl;
+                }
+                const vectorField Dstart
+                (
+                    mixing
+                  ? andersonAcceleration::state(D)
+                  : tmp<vectorField>(new vectorField())
+                );
+                SolverPerformance<vector> performance(DEqn.solve());
+                initialResidual = performance.max().initialResidual();
+                linearIterations += cmptSum(performance.nIterations());
+
+                if (mixing)
+                {
+                    #include "accelerate.H"
+                }
 
                 if (!compactNormalStress)
                 {
@@ -159,6 +205,18 @@ int main(int argc, char *argv[])
             }
 
         } while (initialResidual > convergenceTolerance && ++iCorr < nCorr);
+
+        Info<< "stressAnalysis: " << solutionAlgorithmNames[algorithm]
+            << ", time " << runTime.timeName() << ": "
+            << min(iCorr + 1, nCorr) << " outer iterations, "
+            << linearIterations << " linear iterations";
+        if (anderson)
+        {
+            Info<< ", " << acceleration.restarts() << " restarts";
+        }
+        Info<< ", initial residual "
+            << initialResidual << ", "
+            << runTime.elapsedCpuTime() - stepStart << " s" << nl << endl;
 
         #include "calculateStress.H"
 

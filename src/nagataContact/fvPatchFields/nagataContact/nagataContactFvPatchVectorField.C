@@ -932,6 +932,9 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     const scalarField gapPrev(state_.gap);
     state_.gap = gap;
     warnStartingSide(gap, m, s.h);
+    const labelField activeBefore(state_.active.active());
+    const labelField slippingBefore(state_.slipping);
+    const scalar relaxationBefore = relaxation_.factor();
     state_.active.update
     (
         gap, s.h, settings_.releaseTolerance, settings_.releaseIterations
@@ -950,6 +953,14 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     };
     state_.traction = s.rho*scheme_->apply(it, law, relaxation_, *this);
     state_.tractionT = s.rho*law.tT;
+    switched_ =
+        returnReduce
+        (
+            activeBefore != state_.active.active()
+         || slippingBefore != state_.slipping
+         || relaxationBefore != relaxation_.factor(),
+            orOp<bool>()
+        );
     record(gap, law, s);
 
     step_.seconds += std::chrono::duration<scalar>
@@ -1133,6 +1144,21 @@ void Foam::nagataContactFvPatchVectorField::record
 // first trial traction would be off by k_t times that solve's move, which
 // can put a sliding face inside the cone: called stuck, it would be held
 // with k_t while the body is dragged on.
+bool Foam::nagataContactFvPatchVectorField::switched() const
+{
+    return switched_;
+}
+
+
+Foam::UPtrList<Foam::vectorField>
+Foam::nagataContactFvPatchVectorField::iterationState()
+{
+    UPtrList<vectorField> lists(1);
+    lists.set(0, &state_.tractionT);
+    return lists;
+}
+
+
 void Foam::nagataContactFvPatchVectorField::evaluate
 (
     const Pstream::commsTypes commsType

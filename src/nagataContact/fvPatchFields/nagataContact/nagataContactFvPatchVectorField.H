@@ -162,6 +162,7 @@ SourceFiles
 
 #include "fvPatchFields.H"
 #include "directionMixedFvPatchFields.H"
+#include "outerIterationState.H"
 #include "solidBodyMotionFunction.H"
 #include "nagataRigidSurface.H"
 #include "nagataBodySurface.H"
@@ -181,7 +182,8 @@ namespace Foam
 
 class nagataContactFvPatchVectorField
 :
-    public directionMixedFvPatchVectorField
+    public directionMixedFvPatchVectorField,
+    public outerIterationState
 {
 public:
 
@@ -284,6 +286,9 @@ private:
         lazyProjection lazy_;
 
         stepCounters step_;
+
+        //- The last update changed the active set or stick/slip
+        bool switched_ = false;
 
         summary summary_;
 
@@ -513,6 +518,15 @@ public:
 
 
     // Member Functions
+
+        //- The relaxed sliding-friction traction, the base of the next
+        //  outer iteration's relaxation (outerIterationState: an
+        //  accelerated outer loop mixes it with D)
+        virtual UPtrList<vectorField> iterationState();
+
+        //- Whether the last update changed the active set or a face's
+        //  stick or slip (on any processor)
+        virtual bool switched() const;
 
         //- Contact traction on the body [Pa]
         const vectorField& traction() const
