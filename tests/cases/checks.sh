@@ -2364,3 +2364,38 @@ check_lazy_projection()
     echo "$summary"
     return $ok
 }
+
+# The stopping test's warning: partialContact solved to stressAnalysis D
+# 1e-4 stops with its force about 1e-4 from the force at D 1e-9 (measured
+# 1.09e-4); with forceTolerance 1e-5 the condition warns, and its estimate
+# of how far from converged (the last two changes extrapolated
+# geometrically) is within a factor 2 of the true distance (measured 0.90
+# of it); at D 1e-9 it does not warn.
+check_force_settling()
+{
+    make_indenter
+    blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; return 1; }
+    foamDictionary -entry boundaryField.top.forceTolerance -set 1e-5 0/D > /dev/null
+    local tol F ok=0
+    for tol in 1e-9 1e-4
+    do
+        mkdir "D$tol" && cp -r 0 constant system "D$tol/" || return 1
+        foamDictionary -entry stressAnalysis.D -set "$tol" "D$tol/system/fvSolution" > /dev/null
+        (cd "D$tol" && solidDisplacementFoam > log.solidDisplacementFoam 2>&1) || { tail -n 20 "D$tol/log.solidDisplacementFoam"; return 1; }
+    done
+    if grep -q "still changing" D1e-9/log.solidDisplacementFoam
+    then
+        echo "FAIL: warned at D 1e-9: $(grep -m1 'still changing' D1e-9/log.solidDisplacementFoam)"; ok=1
+    fi
+    local estimate truth ratio
+    estimate=$(grep -m1 -o 'an estimated [^ ]* from converged' D1e-4/log.solidDisplacementFoam | awk '{ print $3 }')
+    [ -n "$estimate" ] || { echo "FAIL: no warning at D 1e-4"; return 1; }
+    truth=$(paste <(awk '!/^#/ { print sqrt($2^2 + $3^2 + $4^2) }' D1e-9/postProcessing/contact/0/top.dat) \
+                  <(awk '!/^#/ { print sqrt($2^2 + $3^2 + $4^2) }' D1e-4/postProcessing/contact/0/top.dat) \
+            | awk '{ d = ($2 - $1)/$1; printf "%.3g\n", d < 0 ? -d : d }')
+    ratio=$(awk -v e="$estimate" -v t="$truth" 'BEGIN { printf "%.3g", e/t }')
+    echo "D 1e-4: the force $truth from D 1e-9's; the warning's estimate $estimate ($ratio of it)"
+    within "$ratio" 0.5 2 || { echo "FAIL: the estimate $estimate is not within a factor 2 of $truth"; ok=1; }
+    [ "$ok" = 0 ] && echo "stopped at D 1e-4 with the force $truth from converged: warned, estimate $estimate ($ratio of it); D 1e-9 not warned"
+    return $ok
+}

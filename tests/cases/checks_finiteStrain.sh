@@ -387,7 +387,17 @@ check_finite_strain_bad_input()
     foamDictionary -entry planeStress -set yes constant/mechanicalProperties > /dev/null
     fs_expect "planeStress yes, neoHookean" "planeStress yes" "model neoHookean" || return 1
 
-    echo "$n bad inputs stopped with their messages"
+    # a linear-solver tolerance above stressAnalysis D: warned, the run goes on
+    cp system/fvSolution fvSolution.orig
+    foamDictionary -entry solvers.D.tolerance -set 1e-3 system/fvSolution > /dev/null
+    foamDictionary -entry stressAnalysis.nCorrectors -set 3 system/fvSolution > /dev/null
+    finiteStrainDisplacementFoam > log.tolerance 2>&1 || { tail -n 20 log.tolerance; return 1; }
+    grep -q "solvers D tolerance 0.001 is above stressAnalysis D" log.tolerance \
+        || { echo "FAIL: no warning for the linear-solver tolerance above stressAnalysis D"; return 1; }
+    cp fvSolution.orig system/fvSolution
+    echo "solvers D tolerance 1e-3 above D: $(grep -m1 -o 'solvers D tolerance .* stops on D' log.tolerance)"
+
+    echo "$n bad inputs stopped with their messages, the linear tolerance warned"
 }
 
 # nagataContact unchanged under finiteStrainDisplacementFoam's
@@ -547,7 +557,7 @@ fs_anderson()
 # fs_outer log: the outer iterations of a log's steps, summed
 fs_outer()
 {
-    awk '/^stressAnalysis: .*outer iterations/ { s += $5 } END { print s }' "$1"
+    awk '/^stressAnalysis: [a-z]*, time/ { s += $5 } END { print s }' "$1"
 }
 
 # solutionAlgorithm anderson against segregated, the same stopping test

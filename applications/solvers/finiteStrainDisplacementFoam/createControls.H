@@ -25,3 +25,21 @@ label andersonIterations =
     (
         stressControl, "andersonIterations", 500, 1, labelMax
     );
+
+// A linear-solver tolerance above stressAnalysis D: each outer iteration's
+// solve stops at about that residual, so the next one's initial residual
+// cannot fall below D, and every step runs to nCorrectors
+{
+    const scalar linearTolerance =
+        mesh.solverDict("D").getOrDefault<scalar>("tolerance", 1e-6);
+    if (linearTolerance > convergenceTolerance)
+    {
+        WarningInFunction
+            << "system/fvSolution: solvers D tolerance " << linearTolerance
+            << " is above stressAnalysis D " << convergenceTolerance
+            << ": an outer iteration's initial residual does not fall below"
+            << " the linear solver's tolerance, so no step stops on D and"
+            << " each runs to nCorrectors (" << nCorr << "); set solvers D"
+            << " tolerance below " << convergenceTolerance << endl;
+    }
+}

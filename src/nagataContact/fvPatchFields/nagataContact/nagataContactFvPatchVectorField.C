@@ -657,7 +657,10 @@ void Foam::nagataContactFvPatchVectorField::printStepSummary() const
 
 void Foam::nagataContactFvPatchVectorField::beginTimeStep()
 {
+    warnForceUnsettled();
     step_.iterations = 0;
+    step_.forceChange = 0;
+    step_.forceChangeBefore = 0;
     printStepSummary();
     step_.seconds = 0;
     step_.offEdge = 0;
@@ -673,6 +676,51 @@ void Foam::nagataContactFvPatchVectorField::beginTimeStep()
     relaxation_.reset(settings_.relaxationFactor);
     step_.timeIndex = db().time().timeIndex();
     step_.timeName = db().time().timeName();
+}
+
+
+void Foam::nagataContactFvPatchVectorField::trackForce()
+{
+    const vector F = returnReduce
+    (
+        summary_.normalForce + summary_.tangentialForce, sumOp<vector>()
+    );
+    step_.forceChangeBefore = step_.forceChange;
+    step_.forceChange = mag(F - step_.force);
+    step_.force = F;
+}
+
+
+// The outer iterations converge about geometrically near the end: with the
+// force's last changes d1 (the latest) and d0 before it, the ratio
+// r = d1/d0 and the changes still to come sum to d1 r/(1 - r).  From the
+// step's third iteration on (the first change is the load's); a ratio of
+// 1 or more (not contracting) counts as the last change itself, an under-
+// estimate
+void Foam::nagataContactFvPatchVectorField::warnForceUnsettled() const
+{
+    const scalar F = mag(step_.force);
+    if (step_.forceWarned || step_.iterations < 3 || F <= VSMALL)
+    {
+        return;
+    }
+    const scalar d1 = step_.forceChange, d0 = step_.forceChangeBefore;
+    const scalar r = d0 > 0 ? d1/d0 : 1;
+    const scalar remaining = r < 1 ? d1*r/(1 - r) : d1;
+    if (remaining > settings_.forceTolerance*F)
+    {
+        step_.forceWarned = true;
+        WarningInFunction
+            << "nagataContact " << patch().name() << ": time step t = "
+            << step_.timeName << " stopped after " << step_.iterations
+            << " outer iterations with the contact force " << F
+            << " N still changing by " << d1/F << " of it per iteration"
+            << " (an estimated " << remaining/F << " from converged, above"
+            << " forceTolerance " << settings_.forceTolerance << "): lower"
+            << " stressAnalysis D, or use finiteStrainDisplacementFoam's"
+            << " solutionAlgorithm anderson. Not repeated for later steps"
+            << endl;
+    }
 }
 
 
@@ -962,6 +1010,7 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
             orOp<bool>()
         );
     record(gap, law, s);
+    trackForce();
 
     step_.seconds += std::chrono::duration<scalar>
     (
@@ -1138,12 +1187,6 @@ void Foam::nagataContactFvPatchVectorField::record
 }
 
 
-// updateCoeffs sees the body points before the solve; the solve then moves
-// them on.  A step's friction history must be anchored where the step
-// converged, after its last solve: anchored one solve early, the next step's
-// first trial traction would be off by k_t times that solve's move, which
-// can put a sliding face inside the cone: called stuck, it would be held
-// with k_t while the body is dragged on.
 bool Foam::nagataContactFvPatchVectorField::switched() const
 {
     return switched_;
@@ -1159,6 +1202,12 @@ Foam::nagataContactFvPatchVectorField::iterationState()
 }
 
 
+// updateCoeffs sees the body points before the solve; the solve then moves
+// them on.  A step's friction history must be anchored where the step
+// converged, after its last solve: anchored one solve early, the next step's
+// first trial traction would be off by k_t times that solve's move, which
+// can put a sliding face inside the cone: called stuck, it would be held
+// with k_t while the body is dragged on.
 void Foam::nagataContactFvPatchVectorField::evaluate
 (
     const Pstream::commsTypes commsType
@@ -1320,6 +1369,7 @@ void Foam::nagataContactFvPatchVectorField::anchorAtFaces(const bool atRest)
 
 void Foam::nagataContactFvPatchVectorField::write(Ostream& os) const
 {
+    warnForceUnsettled();
     fvPatchVectorField::write(os);
     settings_.write(os);
     state_.write(os, settings_.frictional());

@@ -39,6 +39,7 @@ Usage
         surfaceMotion    | solidBodyMotionFunction dictionary of the tool | no     | none
         searchRadius     | [m] points farther from the tool are open    | no       | max(5 face sizes, 2 tool edges)
         releaseTolerance | gap/h above which an active face may open    | no       | 1e-3
+        forceTolerance | warn (once) when a step stops with its force an estimated more than this fraction from converged | no | 1e-4
         releaseIterations | outer iterations a face must stay open      | no       | 10
         trimSolverPerformance | keep only the latest solve of the step  | no       | true
         value            | initial D on the patch                       | no       | patch internal field
@@ -228,6 +229,13 @@ private:
         label offEdge = 0;
         //- The contact was found running off the tool's edge (once a run)
         mutable bool offEdgeWarned = false;
+        //- The patch's total force (all processors) at the last outer
+        //- iteration, and its last two changes from one to the next
+        vector force = Zero;
+        scalar forceChange = 0;
+        scalar forceChangeBefore = 0;
+        //- A step stopped short of converged forces (once a run)
+        mutable bool forceWarned = false;
     };
 
 
@@ -426,6 +434,15 @@ private:
 
         //- Start of a new time step: commit the friction history, log
         void beginTimeStep();
+
+        //- The force's change at this outer iteration, from the summary
+        void trackForce();
+
+        //- At the start of a step, and when the state is written: warn
+        //- once a run when the step
+        //- stopped with its force an estimated more than forceTolerance
+        //- from converged (its last changes extrapolated geometrically)
+        void warnForceUnsettled() const;
 
         //- The friction history's anchors: the face centres where the last
         //- evaluation left them, in the tool's frame (atRest: the tool's

@@ -63,6 +63,7 @@ void Foam::nagataContactSettings::read
       ? readScalar(dict, "searchRadius", 1, 0, great, true)
       : -1;
     releaseTolerance = readScalar(dict, "releaseTolerance", 1e-3, 0, great);
+    forceTolerance = readScalar(dict, "forceTolerance", 1e-4, 0, great);
     releaseIterations = readLabel(dict, "releaseIterations", 10, 1, 1000000);
     trimSolverPerformance =
         dict.getOrDefault<bool>("trimSolverPerformance", true);
@@ -103,6 +104,7 @@ void Foam::nagataContactSettings::write(Ostream& os) const
         os.writeEntry("searchRadius", searchRadius);
     }
     os.writeEntry("releaseTolerance", releaseTolerance);
+    os.writeEntry("forceTolerance", forceTolerance);
     os.writeEntry("releaseIterations", releaseIterations);
     os.writeEntry("trimSolverPerformance", Switch(trimSolverPerformance));
 }

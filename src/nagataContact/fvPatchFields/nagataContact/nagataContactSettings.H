@@ -82,6 +82,10 @@ public:
         //- gap/h above which an active face may open
         scalar releaseTolerance = 1e-3;
 
+        //- A step that stops with its contact force an estimated more than
+        //- this fraction from converged is warned about (once a run)
+        scalar forceTolerance = 1e-4;
+
         //- Outer iterations a face must stay open to leave the active set
         label releaseIterations = 10;
 
