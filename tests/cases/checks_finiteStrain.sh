@@ -568,11 +568,15 @@ fs_outer()
 # (2) partialContact, frictionless contact: the forces equal to 1e-8
 #     (measured 9e-10) in at most 0.5 of the outer iterations (59/208);
 # (3) rubberIndentation, Neo-Hookean, friction 0.2 (the tutorial's run):
-#     the forces of every step equal to 2e-4 of the largest (measured
-#     5.2e-5: both stop at the tutorial's D 1e-7, which leaves them that far
-#     apart; at D 1e-9, 1.9e-5) in at most 0.6 of the outer iterations
-#     (1530/3533);
-# (4) partialContact anderson on 2 ranks (METIS): the serial forces to 1e-8.
+#     the forces of every step equal to 1e-4 of the largest (measured
+#     1.1e-5: both stop at the tutorial's D 1e-7, which leaves them that far
+#     apart) in at most 0.6 of the outer iterations (1309/3533);
+# (4) partialContact anderson on 2 ranks (METIS): the serial forces to 1e-8;
+# (5) rubberIndentation anderson stopped at step 12 and restarted: the
+#     uninterrupted run's forces to 5e-5 (measured 4.9e-6: not exact, as a
+#     segregated restart is; the first restarted step differs by 7e-9, and
+#     the accelerated path, restarted at each stick/slip switch, takes its
+#     switches an iteration apart from step 17 on, within D 1e-7's 1e-6).
 check_anderson_loop()
 {
     local ok=0 d it0 it1 summary=""
@@ -629,9 +633,27 @@ check_anderson_loop()
     it0=$(fs_outer rubber/log.finiteStrainDisplacementFoam)
     it1=$(fs_outer rubberAnd/log.finiteStrainDisplacementFoam)
     echo "rubberIndentation, friction 0.2: forces differ by $d; outer iterations anderson $it1, segregated $it0 ($(grep -c 'goes on segregated' rubberAnd/log.finiteStrainDisplacementFoam) steps fell back)"
-    within "$d" 0 2e-4 || { echo "FAIL: rubberIndentation: forces differ by $d (limit 2e-4)"; ok=1; }
+    within "$d" 0 1e-4 || { echo "FAIL: rubberIndentation: forces differ by $d (limit 1e-4)"; ok=1; }
     within "$it1" 1 "$(awk -v i="$it0" 'BEGIN { print 0.6*i }')" || { echo "FAIL: rubberIndentation: $it1 outer iterations, segregated $it0"; ok=1; }
-    summary="$summary rubberIndentation forces $d, $it1/$it0"
+    summary="$summary rubberIndentation forces $d, $it1/$it0;"
+
+    # stopped at step 12 (written, binary) and restarted: the uninterrupted
+    # anderson run's forces (each step starts its history afresh)
+    (
+        mkdir -p restart && cp -r rubberAnd/0 rubberAnd/constant rubberAnd/system restart/ && cd restart \
+            && foamDictionary -entry writeInterval -set 12 system/controlDict > /dev/null \
+            && foamDictionary -entry writeFormat -set binary system/controlDict > /dev/null \
+            && foamDictionary -entry endTime -set 12 system/controlDict > /dev/null \
+            && finiteStrainDisplacementFoam > log.first 2>&1 \
+            && foamDictionary -entry endTime -set 24 system/controlDict > /dev/null \
+            && foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null \
+            && finiteStrainDisplacementFoam > log.second 2>&1
+    ) || { tail -n 20 restart/log.second; return 1; }
+    d=$(paste <(force_columns rubberAnd/postProcessing/contact/0/top.dat | tail -n 108) \
+              <(force_columns restart/postProcessing/contact/12/top.dat) | max_rel_diff)
+    echo "rubberIndentation anderson stopped at step 12 and restarted: the last 12 steps' forces differ by $d from the uninterrupted run's"
+    within "$d" 0 5e-5 || { echo "FAIL: the restart's forces differ by $d (limit 5e-5)"; ok=1; }
+    summary="$summary restart $d"
     [ "$ok" = 0 ] && echo "anderson against segregated: $summary"
     return $ok
 }

@@ -10,6 +10,10 @@
         acceleration.restart();
     }
     vectorField x(andersonAcceleration::state(D));
-    acceleration.mix(Dstart, x, andersonAcceleration::measured(D));
+    acceleration.mix
+    (
+        Dstart, x, andersonAcceleration::measured(D),
+        cmptMag(vector(mesh.solutionD()) + vector::one)/2
+    );
     andersonAcceleration::setState(D, x);
 }

@@ -278,7 +278,8 @@ void Foam::andersonAcceleration::mix
 (
     const vectorField& x,
     vectorField& g,
-    const label nMeasured
+    const label nMeasured,
+    const vector& solved
 )
 {
     const vectorField f(g - x);
@@ -293,7 +294,7 @@ void Foam::andersonAcceleration::mix
     {
         if (gamma[j] != 0)
         {
-            g -= gamma[j]*dG_[j];
+            g -= cmptMultiply(solved, gamma[j]*dG_[j]);
         }
     }
 }

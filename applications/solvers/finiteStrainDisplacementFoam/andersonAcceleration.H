@@ -116,12 +116,15 @@ public:
 
         //- The next iterate, in place of g: x is the iterate G was
         //  evaluated at, g = G(x); the residual measured on the first
-        //  nMeasured values (the cells' D), the rest mixed alike
+        //  nMeasured values (D's), the rest mixed alike; only the
+        //  components of solved (1, else 0: a 2D mesh's empty direction,
+        //  which no equation corrects) are mixed
         void mix
         (
             const vectorField& x,
             vectorField& g,
-            const label nMeasured
+            const label nMeasured,
+            const vector& solved
         );
 
         //- Columns used at the last mix
