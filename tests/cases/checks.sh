@@ -2399,3 +2399,17 @@ check_force_settling()
     [ "$ok" = 0 ] && echo "stopped at D 1e-4 with the force $truth from converged: warned, estimate $estimate ($ratio of it); D 1e-9 not warned"
     return $ok
 }
+
+# The C++ layer on its own (tests/layer/nagataLayerTests.C): the active set,
+# the relaxation factor, the solver fields and the condition's implicit and
+# explicit schemes driven by updateCoeffs on the one-patch fixture
+# tests/cases/layerFixture, each against its closed form
+check_layer()
+{
+    blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; return 1; }
+    "$NAGATA_DIR/platforms/$WM_OPTIONS/tests/nagataLayerTests" > log.layer 2>&1
+    local status=$?
+    grep '^not ok' log.layer
+    tail -n 1 log.layer
+    [ "$status" = 0 ] && grep -q ' 0 failed$' log.layer
+}
