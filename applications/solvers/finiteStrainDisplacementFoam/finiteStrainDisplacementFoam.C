@@ -72,12 +72,12 @@ Usage
     - anderson: the same loop with Anderson acceleration of its iterate
       (andersonAcceleration.H): D in the cells and faces, the patches'
       coefficients and what conditions carry (nagataContact's sliding
-      traction).  Measured (tests/Alltest andersonLoop, docs/outerLoop.md):
-      5-7x fewer outer iterations without contact and with frictionless
-      contact, about 2x with friction in a press; on the sliding half-tube
-      (friction, every face slipping) it stalls in the sliding steps and
-      falls back, slower than segregated.  The answers are the segregated
-      loop's, to the stopping test.
+      traction).  Measured (docs/outerLoop.md, tests/scale/outerLoop): 3.5
+      to 11 times fewer outer iterations without contact and with
+      frictionless contact, about 3 times in frictional presses; on the
+      sliding half-tube (friction, every face slipping) it stalls in the
+      sliding steps and falls back, slower than segregated.  The answers
+      are the segregated loop's, to the stopping test.
 
     Each step ends with a line
         stressAnalysis: <algorithm>, time t: N outer iterations, M linear

@@ -20,7 +20,7 @@ namespace solidMaterialLaws
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-// As solidDisplacementFoam's createFields.H
+// As solidDisplacementFoam's createFields.H: sigmaD of grad(D), by correct
 Foam::solidMaterialLaws::linearElastic::linearElastic
 (
     const volVectorField& D,
@@ -39,9 +39,13 @@ Foam::solidMaterialLaws::linearElastic::linearElastic
             IOobject::NO_READ,
             IOobject::NO_WRITE
         ),
-        mu*twoSymm(fvc::grad(D)) + lambda*(I*tr(fvc::grad(D)))
+        D.mesh(),
+        dimensionedSymmTensor(mu.dimensions(), Zero)
     )
-{}
+{
+    const volTensorField gradD(fvc::grad(D));
+    sigmaD_ = mu*twoSymm(gradD) + lambda*(I*tr(gradD));
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
