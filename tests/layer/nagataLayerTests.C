@@ -23,7 +23,10 @@ Description
     - explicit scheme, relaxationFactor 0.5, from no traction: the
       pressure omega K/(K + k) k (-gap) = 0.5/6 of the penalty's,
       valueFraction 0, refGrad = t/(2 mu + lambda);
-    - the summary: normal force = traction times the patch's area.
+    - the summary: normal force = traction times the patch's area;
+    - friction 0.3 with tangentialPenaltyScale 1000: kt = min(k, ...) = k,
+      a face at rest held tangentially with kt/(kt + K) = 5/6;
+    - the implicit scheme's closing rule on a face the hysteresis holds.
     Prints TAP: ok/not ok per check, then "N passed, N failed".
 
 Usage
@@ -80,6 +83,9 @@ void checkActiveSet()
     check("active set: a gap within tol h resets the count", set[0], 1, 0);
     set.update(scalarField({0.01, 0.5, 0}), h, 1e-3, 2);
     check("active set: released after 2 open iterations in a row", set[0], 0, 0);
+    nagataActiveSet slight(1);
+    slight.update(scalarField(1, -1e-12), scalarField(1, 1.0), 1e-3, 2);
+    check("active set: any penetration enters (gap -1e-12 h)", slight[0], 1, 0);
 }
 
 
@@ -180,6 +186,46 @@ int main(int argc, char *argv[])
     check("explicit: traction - omega K/(K + k) k 1 um rho (relative)", worstP/(rho*p), 0, 3e-12);
     check("explicit: valueFraction 0", worstVf, 0, 0);
     check("explicit: refGrad - t/(2 mu + lambda) (relative)", worstGrad/(p*rho/twoMuLambda), 0, 3e-12);
+
+    // friction 0.3, tangentialPenaltyScale 1000: kt = min(k, 1000 (2 mu +
+    // lambda)/(rho h)) = k; at rest the face sticks, held tangentially with
+    // kt/(kt + K) = 5/6
+    volVectorField Dfric
+    (
+        IOobject("Dfric", "0", mesh, IOobject::MUST_READ),
+        mesh
+    );
+    auto& fric = refCast<nagataContactFvPatchVectorField>(Dfric.boundaryFieldRef()[top]);
+    fric.updateCoeffs();
+    scalar worstFt = 0;
+    forAll(fric, i)
+    {
+        worstFt = max(worstFt, mag(fric.valueFraction()[i].xx() - k/(k + K)));
+    }
+    check("friction: held along x with kt/(kt + K), kt = min(k, ...) = k", worstFt, 0, 1e-15);
+
+    // The closing rule (evaluateAt faces: the gap is -(D0_y + 1 um)): a
+    // face held active by the hysteresis at gap 2 nm after -1 um has the
+    // target 0, refValue = (m.D0 - 0) m, refValue_y = D0_y; when its gap
+    // then falls to 1 nm, g + (K + k)/K (g - gPrev) = 1 - 6 < 0 nm: it is
+    // closing and its target is its own gap, refValue_y = D0_y + 1 nm
+    volVectorField Dclose
+    (
+        IOobject("Dclose", "0", mesh, IOobject::MUST_READ),
+        mesh
+    );
+    auto& cl = refCast<nagataContactFvPatchVectorField>(Dclose.boundaryFieldRef()[top]);
+    cl.updateCoeffs();
+    const scalar d2 = -1.002e-6, d1 = -1.001e-6;
+    cl.evaluate();
+    cl == vectorField(cl.size(), vector(0, d2, 0));
+    cl.updateCoeffs();
+    check("closing: gap 2 nm, still active", cl.active()[0], 1, 0);
+    check("closing: opening face pulled onto the surface (refValue_y)", cl.refValue()[0].y(), d2, 1e-9);
+    cl.evaluate();
+    cl == vectorField(cl.size(), vector(0, d1, 0));
+    cl.updateCoeffs();
+    check("closing: gap 1 nm after 2 nm, target its gap (refValue_y)", cl.refValue()[0].y(), d1 + 1e-9, 1e-9);
 
     Info<< passed << " passed, " << failed << " failed" << endl;
     return failed ? 1 : 0;
