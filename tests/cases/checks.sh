@@ -2400,6 +2400,18 @@ check_force_settling()
     return $ok
 }
 
+# tests/mutateLayer: at least 85% of the C++ layer's mutants killed by the
+# layer fixture and six case checks (measured 25 of 27), printed apart
+# from the core's (mutants)
+check_mutants_layer()
+{
+    "$top/tests/mutateLayer" -min 85 -dir "$PWD" > log.mutateLayer 2>&1
+    local status=$?
+    grep -E "SURVIVED|INVALID|DOES NOT BUILD" log.mutateLayer
+    tail -n 1 log.mutateLayer
+    return $status
+}
+
 # The C++ layer on its own (tests/layer/nagataLayerTests.C): the active set,
 # the relaxation factor, the solver fields and the condition's implicit and
 # explicit schemes driven by updateCoeffs on the one-patch fixture
