@@ -46,15 +46,8 @@ Description
     in (tractionDisplacement/).
 
 Usage
-    constant/mechanicalProperties:
-    \table
-        Property    | Description                                | Required | Default
-        rho         | { type uniform; value v; } or { type field; } (0/rho) | yes |
-        E           | Young's modulus, as rho [Pa]               | yes      |
-        nu          | Poisson's ratio, as rho                    | yes      |
-        planeStress | plane stress (2D); linearElastic only      | yes      |
-        model       | linearElastic, neoHookean or neoHookeanIsochoric | no | linearElastic
-    \endtable
+    constant/mechanicalProperties: rho, E, nu, planeStress and model, as
+    solidMaterial.H's Usage says (src/solidMaterial/solidMaterial).
 
     system/fvSolution:
     \table
