@@ -1002,13 +1002,9 @@ void Foam::nagataContactFvPatchVectorField::updateCoeffs()
     state_.traction = s.rho*scheme_->apply(it, law, relaxation_, *this);
     state_.tractionT = s.rho*law.tT;
     switched_ =
-        returnReduce
-        (
-            activeBefore != state_.active.active()
-         || slippingBefore != state_.slipping
-         || relaxationBefore != relaxation_.factor(),
-            orOp<bool>()
-        );
+        activeBefore != state_.active.active()
+     || slippingBefore != state_.slipping
+     || relaxationBefore != relaxation_.factor();
     record(gap, law, s);
     trackForce();
 
@@ -1187,9 +1183,11 @@ void Foam::nagataContactFvPatchVectorField::record
 }
 
 
+// Reduced here, when an accelerated loop asks (every processor does, patch
+// by patch), not in every update
 bool Foam::nagataContactFvPatchVectorField::switched() const
 {
-    return switched_;
+    return returnReduce(switched_, orOp<bool>());
 }
 
 

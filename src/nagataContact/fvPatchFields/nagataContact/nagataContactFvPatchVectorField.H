@@ -295,7 +295,8 @@ private:
 
         stepCounters step_;
 
-        //- The last update changed the active set or stick/slip
+        //- The last update changed the active set, stick/slip or the
+        //- relaxation factor on this processor
         bool switched_ = false;
 
         summary summary_;
