@@ -96,7 +96,6 @@ Foam::scalarList Foam::andersonAcceleration::leastSquares
         }
         gamma[j] = s/R(j, j);
     }
-    used_ = cols.size();
     return gamma;
 }
 
@@ -108,7 +107,6 @@ void Foam::andersonAcceleration::reset()
     dF_.clear();
     dG_.clear();
     haveOld_ = false;
-    used_ = 0;
 }
 
 
@@ -284,7 +282,6 @@ void Foam::andersonAcceleration::mix
 {
     const vectorField f(g - x);
     push(f, g);
-    used_ = 0;
     if (dF_.size() < depth_)
     {
         return;

@@ -70,9 +70,6 @@ class andersonAcceleration
         vectorField gOld_;
         bool haveOld_ = false;
 
-        //- Columns used at the last mix
-        label used_ = 0;
-
         //- Restarts since the last newStep
         label restarts_ = 0;
 
@@ -126,12 +123,6 @@ public:
             const label nMeasured,
             const vector& solved
         );
-
-        //- Columns used at the last mix
-        label used() const
-        {
-            return used_;
-        }
 
         void setDepth(const label depth);
 

@@ -65,11 +65,11 @@ Usage
     - anderson: the same loop with Anderson acceleration of its iterate
       (andersonAcceleration.H): D in the cells and faces, the patches'
       coefficients and what conditions carry (nagataContact's sliding
-      traction).  Measured (docs/outerLoop.md, tests/scale/outerLoop): 3.5
-      to 11 times fewer outer iterations without contact and with
-      frictionless contact, about 3 times in frictional presses; on the
-      sliding half-tube (friction, every face slipping) it stalls in the
-      sliding steps and falls back, slower than segregated.  The answers
+      traction).  Fewer outer iterations without contact, with
+      frictionless contact and in frictional presses; on the sliding
+      half-tube (friction, every face slipping) it stalls in the sliding
+      steps and falls back, slower than segregated (measured:
+      docs/outerLoop.md, tests/scale/outerLoop).  The answers
       are the segregated loop's, to the stopping test.
 
     Each step ends with a line

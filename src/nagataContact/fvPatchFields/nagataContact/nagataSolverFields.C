@@ -4,7 +4,6 @@
 
 #include "nagataSolverFields.H"
 #include "volFields.H"
-#include "IOdictionary.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
